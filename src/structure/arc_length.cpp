@@ -11,23 +11,14 @@
 namespace fsi::structure {
 
 void validate(const ArcLengthOptions& o) {
-  if (o.max_steps < 1) throw InputError(fmt::format("solver.steps = {} must be >= 1", o.max_steps));
-  if (o.max_iterations < 1)
-    throw InputError(fmt::format("solver.max_iterations = {} must be >= 1", o.max_iterations));
-  if (!(o.tol_residual > 0))
-    throw InputError(fmt::format("solver.tol_residual = {:g} must be > 0", o.tol_residual));
-  if (!(o.tol_energy > 0))
-    throw InputError(fmt::format("solver.tol_energy = {:g} must be > 0", o.tol_energy));
-  if (o.max_cuts < 0) throw InputError(fmt::format("solver.max_cuts = {} must be >= 0", o.max_cuts));
+  validate_iteration_controls(
+      {o.max_steps, o.max_iterations, o.tol_residual, o.tol_energy, o.max_cuts, o.final_load_factor});
   if (!(o.initial_increment > 0) || !std::isfinite(o.initial_increment))
     throw InputError(fmt::format("solver.arc_initial_increment = {:g} must be > 0", o.initial_increment));
   if (o.desired_iterations < 1)
     throw InputError(fmt::format("solver.arc_desired_iterations = {} must be >= 1", o.desired_iterations));
   if (!(o.max_growth >= 1.0))
     throw InputError(fmt::format("solver.arc_max_growth = {:g} must be >= 1", o.max_growth));
-  if (!std::isfinite(o.final_load_factor) || o.final_load_factor == 0.0)
-    throw InputError(
-        fmt::format("final load factor = {:g} must be finite and non-zero", o.final_load_factor));
 }
 
 namespace {

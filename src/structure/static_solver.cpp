@@ -47,18 +47,23 @@ bool ShellStaticSystem::symmetric_at_rest() const {
 
 // ---------------------------------------------------------------- options
 
-void validate(const NewtonOptions& o) {
-  if (o.steps < 1) throw InputError(fmt::format("solver.steps = {} must be >= 1", o.steps));
-  if (o.max_iterations < 1)
-    throw InputError(fmt::format("solver.max_iterations = {} must be >= 1", o.max_iterations));
-  if (!(o.tol_residual > 0))
-    throw InputError(fmt::format("solver.tol_residual = {:g} must be > 0", o.tol_residual));
-  if (!(o.tol_energy > 0))
-    throw InputError(fmt::format("solver.tol_energy = {:g} must be > 0", o.tol_energy));
-  if (o.max_cuts < 0) throw InputError(fmt::format("solver.max_cuts = {} must be >= 0", o.max_cuts));
-  if (!std::isfinite(o.final_load_factor) || o.final_load_factor == 0.0)
+void validate_iteration_controls(const IterationControls& c) {
+  if (c.steps < 1) throw InputError(fmt::format("solver.steps = {} must be >= 1", c.steps));
+  if (c.max_iterations < 1)
+    throw InputError(fmt::format("solver.max_iterations = {} must be >= 1", c.max_iterations));
+  if (!(c.tol_residual > 0))
+    throw InputError(fmt::format("solver.tol_residual = {:g} must be > 0", c.tol_residual));
+  if (!(c.tol_energy > 0))
+    throw InputError(fmt::format("solver.tol_energy = {:g} must be > 0", c.tol_energy));
+  if (c.max_cuts < 0) throw InputError(fmt::format("solver.max_cuts = {} must be >= 0", c.max_cuts));
+  if (!std::isfinite(c.final_load_factor) || c.final_load_factor == 0.0)
     throw InputError(
-        fmt::format("final load factor = {:g} must be finite and non-zero", o.final_load_factor));
+        fmt::format("final load factor = {:g} must be finite and non-zero", c.final_load_factor));
+}
+
+void validate(const NewtonOptions& o) {
+  validate_iteration_controls(
+      {o.steps, o.max_iterations, o.tol_residual, o.tol_energy, o.max_cuts, o.final_load_factor});
 }
 
 // ---------------------------------------------------------------- linear

@@ -105,6 +105,18 @@ struct StaticResult {
 using StepCallback = std::function<void(const StepRecord&)>;
 
 /// Throws InputError for non-positive steps/iterations/tolerances, negative cuts.
+/// The iteration controls shared by the Newton and arc-length drivers, checked
+/// with one message per bad value naming its case key (solver.<key>).
+struct IterationControls {
+  int steps;
+  int max_iterations;
+  double tol_residual;
+  double tol_energy;
+  int max_cuts;
+  double final_load_factor;
+};
+void validate_iteration_controls(const IterationControls& c);
+
 void validate(const NewtonOptions& o);
 
 /// Linear static solution at λ = 1 from the current state (one iteration,
