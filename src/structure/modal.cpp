@@ -1,7 +1,6 @@
 #include "structure/modal.hpp"
 
 #include <Spectra/MatOp/SparseSymMatProd.h>
-#include <Spectra/MatOp/SymShiftInvert.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 #include <fmt/format.h>
 #include <Eigen/SparseCholesky>
@@ -24,6 +23,36 @@ double asymmetry(const SparseMatrix& a) {
 }
 
 }  // namespace
+
+ShiftInvertOperator::ShiftInvertOperator(const SparseMatrix& stiffness, const SparseMatrix& mass)
+    : stiffness_(stiffness), mass_(mass), solver_(SparseSolver::Kind::lu, "modal: K - sigma M") {
+  if (stiffness.rows() != stiffness.cols() || mass.rows() != stiffness.rows() ||
+      mass.cols() != stiffness.cols())
+    throw InputError(fmt::format("modal: K is {}x{} and M is {}x{}; both must be square and of equal size",
+                                 stiffness.rows(), stiffness.cols(), mass.rows(), mass.cols()));
+}
+
+void ShiftInvertOperator::set_shift(double sigma) {
+  if (!std::isfinite(sigma)) throw InputError(fmt::format("modal: shift sigma = {} must be finite", sigma));
+  sigma_ = sigma;
+  shifted_ = stiffness_ - sigma * mass_;
+  shifted_.makeCompressed();
+  ++factorizations_;
+  try {
+    solver_.factorize(shifted_);
+  } catch (const NumericalError& e) {
+    throw NumericalError(fmt::format(
+        "modal: K - sigma M is singular for the shift sigma = {:.6g} rad^2/s^2 (UMFPACK rcond = {:.3g}): "
+        "sigma lies on an eigenvalue, or the model has a free rigid-body motion and sigma = 0. Choose "
+        "another shift (e.g. slightly below zero, the default) or check the supports ([[bc]]). ({})",
+        sigma, solver_.rcond(), e.what()));
+  }
+}
+
+void ShiftInvertOperator::perform_op(const double* x_in, double* y_out) const {
+  const Eigen::Index n = rows();
+  Eigen::Map<VecX>(y_out, n) = solver_.solve(Eigen::Map<const VecX>(x_in, n));
+}
 
 ModalResult solve_modes(const SparseMatrix& stiffness, const SparseMatrix& mass,
                         const ModalOptions& options) {
@@ -59,19 +88,15 @@ ModalResult solve_modes(const SparseMatrix& stiffness, const SparseMatrix& mass,
     sigma = -1e-6 * std::abs(stiffness.diagonal().sum()) / trm;
   }
 
-  using OpType = Spectra::SymShiftInvert<double, Eigen::Sparse, Eigen::Sparse>;
   using BOpType = Spectra::SparseSymMatProd<double>;
-  OpType op(stiffness, mass);
+  ShiftInvertOperator op(stiffness, mass);
   BOpType bop(mass);
   const int ncv = std::min(n, std::max(2 * nev + 1, 20));
-  Spectra::SymGEigsShiftSolver<OpType, BOpType, Spectra::GEigsMode::ShiftInvert> eigs(op, bop, nev, ncv,
-                                                                                      sigma);
-  try {
-    eigs.init();
-  } catch (const std::exception& e) {
-    throw NumericalError(
-        fmt::format("modal: K - sigma M (sigma = {}) could not be factorised: {}", sigma, e.what()));
-  }
+  // The constructor calls op.set_shift(σ): the one factorisation of K − σM (a
+  // singular one throws NumericalError from there).
+  Spectra::SymGEigsShiftSolver<ShiftInvertOperator, BOpType, Spectra::GEigsMode::ShiftInvert> eigs(
+      op, bop, nev, ncv, sigma);
+  eigs.init();
   const int converged = static_cast<int>(eigs.compute(Spectra::SortRule::LargestMagn, options.max_iterations,
                                                       options.tolerance, Spectra::SortRule::SmallestAlge));
   if (eigs.info() != Spectra::CompInfo::Successful || converged < nev)

@@ -1,9 +1,12 @@
 // Modal analysis K φ = ω² M φ against closed-form spectra: a fixed-free spring-mass
 // chain (exact discrete eigenvalues) and an Euler-Bernoulli cantilever with Hermite
-// elements (convergence to the continuum value (1.8751/L)² √(EI/ρA) at rate h⁴).
+// elements (convergence to the continuum value (1.8751/L)² √(EI/ρA) at rate h⁴);
+// the SuiteSparse shift-invert operator against a dense generalised eigensolve.
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -153,6 +156,122 @@ TEST(Modal, RejectsBadRequestsAndMatrices) {
   EXPECT_THROW(solve_modes(unsym, mm, o), InputError);
   SparseMatrix small(3, 3);
   EXPECT_THROW(solve_modes(kk, small, o), InputError);
+}
+
+// A chain of n springs k_i (the first to the ground) with consistent (tridiagonal)
+// mass m_i/6 [2 1; 1 2] per spring element: a generalised pencil with a non-diagonal
+// M and a small condition number (λ_max/λ_min ~ 4n²/π²).
+void consistent_chain(int n, SparseMatrix& kk, SparseMatrix& mm) {
+  Triplets tk, tm;
+  for (int e = 0; e < n; ++e) {
+    const double k = 100.0 * (1.0 + 0.3 * std::sin(e)), m = 0.2 * (1.0 + 0.2 * std::cos(1.7 * e));
+    const int a = e - 1, b = e;  // DOF −1 is the ground
+    tk.emplace_back(b, b, k);
+    tm.emplace_back(b, b, m / 3.0);
+    if (a >= 0) {
+      tk.emplace_back(a, a, k);
+      tk.emplace_back(a, b, -k);
+      tk.emplace_back(b, a, -k);
+      tm.emplace_back(a, a, m / 3.0);
+      tm.emplace_back(a, b, m / 6.0);
+      tm.emplace_back(b, a, m / 6.0);
+    }
+  }
+  kk = from(tk, n);
+  mm = from(tm, n);
+}
+
+TEST(Modal, SuiteSparseShiftInvertMatchesDenseGeneralisedEigensolve) {
+  const int n = 30, nev = 6;
+  SparseMatrix kk, mm;
+  consistent_chain(n, kk, mm);
+  const MatX kd = MatX(kk), md = MatX(mm);
+  const Eigen::GeneralizedSelfAdjointEigenSolver<MatX> dense(kd, md);
+  const VecX ref = dense.eigenvalues();  // ascending
+  // The operator alone: y = (K − σM)⁻¹ x against a dense LU solve, σ inside the
+  // spectrum (K − σM indefinite), one factorisation reused for several products.
+  const double sigma_mid = 0.5 * (ref[9] + ref[10]);
+  ShiftInvertOperator op(kk, mm);
+  op.set_shift(sigma_mid);
+  const MatX shifted = kd - sigma_mid * md;
+  double op_err = 0.0;
+  for (int j = 0; j < 4; ++j) {
+    const VecX x = VecX::LinSpaced(n, 1.0, 2.0 + j).array().sin();
+    VecX y(n);
+    op.perform_op(x.data(), y.data());
+    const VecX yd = shifted.partialPivLu().solve(x);
+    op_err = std::max(op_err, (y - yd).norm() / yd.norm());
+  }
+  EXPECT_EQ(op.factorizations(), 1);
+  // Both are backward-stable LU solves of a matrix with condition ~|K|/gap ~ 1e3:
+  // agreement to ~1e3 ε; 1e-11 leaves a margin of 50.
+  EXPECT_TRUE(fsi::testing::report_at_most("modal: SuiteSparse shift-invert operator",
+                                           "rel. diff of (K - sigma M)^-1 x vs dense LU", op_err, 1e-11));
+
+  // Whole solve_modes (Lanczos on that operator) against the dense generalised
+  // eigenvalues: the default shift (lowest modes) and an interior shift (the modes
+  // nearest σ). The pencil is well conditioned (λ_max/λ_1 ~ 400, cond(M) ~ 10), so
+  // the dense eigenvalues are exact to ~1e-13 relative; Lanczos converges the Ritz
+  // values to ModalOptions::tolerance = 1e-12. Hence 1e-10 (the brief's figure).
+  double worst = 0.0;
+  ModalOptions o;
+  o.num_modes = nev;
+  const ModalResult low = solve_modes(kk, mm, o);
+  for (int j = 0; j < nev; ++j) worst = std::max(worst, std::abs(low.omega_squared[j] / ref[j] - 1.0));
+  o.shift = sigma_mid;
+  const ModalResult mid = solve_modes(kk, mm, o);
+  // The nev eigenvalues nearest σ_mid: indices 7..12 (σ between 9 and 10, ascending).
+  std::vector<double> dist;
+  for (int j = 0; j < n; ++j) dist.push_back(std::abs(ref[j] - sigma_mid));
+  std::vector<int> idx(n);
+  for (int j = 0; j < n; ++j) idx[j] = j;
+  std::sort(idx.begin(), idx.end(), [&](int a, int b) { return dist[a] < dist[b]; });
+  std::sort(idx.begin(), idx.begin() + nev);
+  for (int j = 0; j < nev; ++j) worst = std::max(worst, std::abs(mid.omega_squared[j] / ref[idx[j]] - 1.0));
+  EXPECT_TRUE(fsi::testing::report_at_most("modal: SuiteSparse shift-invert vs dense generalised eigensolve",
+                                           "max rel. error in omega^2 (low and interior shift)", worst,
+                                           1e-10));
+  // Mode shapes: M-orthonormal and K φ = ω² M φ to the same accuracy.
+  for (int j = 0; j < nev; ++j) {
+    const VecX phi = mid.shapes.col(j);
+    const double res = (kk * phi - mid.omega_squared[j] * (mm * phi)).norm() / (kk * phi).norm();
+    EXPECT_LT(res, 1e-8) << "mode " << j;  // eigenvector error ~ sqrt(tolerance)/gap
+  }
+}
+
+TEST(Modal, SingularShiftIsAClearNumericalError) {
+  // Free-free chain of 3 unit masses and unit springs: ω² = 4 sin²(jπ/6) = 0, 1, 3
+  // exactly, so K − σM is exactly singular for σ = 0 (rigid mode) and σ = 1.
+  Triplets tk, tm;
+  for (int i = 0; i < 3; ++i) tm.emplace_back(i, i, 1.0);
+  for (int i = 0; i + 1 < 3; ++i) {
+    tk.emplace_back(i, i, 1.0);
+    tk.emplace_back(i + 1, i + 1, 1.0);
+    tk.emplace_back(i, i + 1, -1.0);
+    tk.emplace_back(i + 1, i, -1.0);
+  }
+  const SparseMatrix kk = from(tk, 3), mm = from(tm, 3);
+  for (double sigma : {0.0, 1.0}) {
+    ModalOptions o;
+    o.num_modes = 1;
+    o.shift = sigma;
+    try {
+      solve_modes(kk, mm, o);
+      ADD_FAILURE() << "no error for sigma = " << sigma;
+    } catch (const NumericalError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("singular"), std::string::npos) << m;
+      EXPECT_NE(m.find("another shift"), std::string::npos) << m;
+      EXPECT_NE(m.find("supports"), std::string::npos) << m;
+    }
+  }
+  // A shift off the spectrum works on the same matrices.
+  ModalOptions o;
+  o.num_modes = 2;
+  o.shift = 0.5;
+  const ModalResult r = solve_modes(kk, mm, o);
+  EXPECT_NEAR(r.omega_squared[0], 0.0, 1e-12);  // round-off of an exact zero eigenvalue
+  EXPECT_NEAR(r.omega_squared[1], 1.0, 1e-12);
 }
 
 }  // namespace
