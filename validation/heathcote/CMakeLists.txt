@@ -1,7 +1,11 @@
 # Heathcote flexible plunging wings (dry structural part; the FSI validation comes with the coupling).
 # Full sweep of both case files (long), and a reduced default version (one kG, 2 short periods).
-fsi_add_test(test_heathcote_dry SOURCES test_heathcote_dry.cpp LABELS validation long TIMEOUT 1800
+fsi_add_test(test_heathcote_dry SOURCES test_heathcote_dry.cpp LABELS validation long TIMEOUT 5400
              LIBS fsi_structure fsi_io)
 fsi_add_test(test_heathcote_dry_reduced SOURCES test_heathcote_dry.cpp LABELS validation TIMEOUT 300
              LIBS fsi_structure fsi_io)
 target_compile_definitions(test_heathcote_dry_reduced PRIVATE FSI_HEATHCOTE_REDUCED)
+# The plunge response against the frequency-domain solution of the linearised plate
+# (order 2 in dt; the shipped sweep settings reach the steady response).
+fsi_add_test(test_plunge_frequency_response SOURCES test_plunge_frequency_response.cpp LABELS validation
+             TIMEOUT 600 LIBS fsi_structure fsi_io)

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "case_text.hpp"
 #include "core/case_file.hpp"
 #include "io/output_dir.hpp"
 #include "structure/dynamic_case.hpp"
@@ -42,19 +43,11 @@ namespace {
   s.add(string_key("case.description", "text", ""));
   structure::declare_dynamic_case(s);
   const auto file = fsi::testing::source_path("cases/heathcote/" + name + "_plate.toml");
-  std::ifstream in(file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
-  auto replace = [&](const std::string& from, const std::string& to) {
-    const auto pos = text.find(from);
-    ASSERT_NE(pos, std::string::npos) << from;
-    text.replace(pos, from.size(), to);
-  };
-  replace("kG_list = [0.4, 1.0, 1.82, 2.3, 2.8, 3.8, 4.8]", "kG_list = [1.82]");
-  replace("periods = 8", "periods = 2");
-  replace("steps_per_period = 40", "steps_per_period = 20");
-  replace("[response]\nperiods = 2", "[response]\nperiods = 1");
+  std::string text = fsi::testing::read_text(file);
+  fsi::testing::set_value(text, "motion", "kG_list", "[1.82]");
+  fsi::testing::set_value(text, "time", "periods", "2");
+  fsi::testing::set_value(text, "time", "steps_per_period", "20");
+  fsi::testing::set_value(text, "response", "periods", "1");
   const CaseFile c = CaseFile::parse(text, file, s, std::filesystem::path(file).parent_path());
   const auto dir = std::filesystem::temp_directory_path() / ("fsi_heathcote_reduced_" + name);
   io::OutputDir out(dir);
