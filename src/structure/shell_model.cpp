@@ -212,10 +212,16 @@ Vec3 ShellModel::rotation_vector(int node) const {
   return rotation::log_map(r_[node]);
 }
 
+// Positions relative to X of the element's first node, (X_a − X_1) + u_a: the CR
+// element uses only differences of positions, and this keeps their round-off at
+// ε·(element size) instead of ε·|x| (absolute coordinates). With |x| ≫ h the latter
+// was the residual floor of Newton: |r| ~ ε |x| E t per DOF, measured growing in
+// proportion to the distance of the mesh from the origin.
 void ShellModel::element_state(int e, std::array<Vec3, 3>& x, std::array<Mat3, 3>& r) const {
   const auto& t = mesh_.triangles[e];
+  const Vec3& origin = mesh_.nodes[t[0]];
   for (int a = 0; a < 3; ++a) {
-    x[a] = x_[t[a]];
+    x[a] = (mesh_.nodes[t[a]] - origin) + u_[t[a]];
     r[a] = r_[t[a]];
   }
 }
@@ -229,7 +235,10 @@ void ShellModel::apply_increment(const VecX& du) {
     bool rot = false;
     for (int d = 0; d < 3; ++d) {
       const int g = equation(i, d);
-      if (g >= 0) x_[i][d] += du[g];
+      if (g >= 0) {
+        u_[i][d] += du[g];
+        x_[i][d] = mesh_.nodes[i][d] + u_[i][d];
+      }
       const int h = equation(i, d + 3);
       if (h >= 0) {
         phi[d] = du[h];
@@ -246,7 +255,10 @@ void ShellModel::set_load_factor(double lambda) {
     bool rot = false;
     for (int d = 0; d < 3; ++d) {
       const std::size_t k = static_cast<std::size_t>(i) * kDofsPerNode + d;
-      if (fixed_[k]) x_[i][d] = mesh_.nodes[i][d] + lambda * prescribed_[k];
+      if (fixed_[k]) {
+        u_[i][d] = lambda * prescribed_[k];
+        x_[i][d] = mesh_.nodes[i][d] + u_[i][d];
+      }
       if (fixed_[k + 3] && prescribed_[k + 3] != 0.0) {
         phi[d] = (lambda - lambda_) * prescribed_[k + 3];
         rot = true;
@@ -259,18 +271,21 @@ void ShellModel::set_load_factor(double lambda) {
 
 void ShellModel::commit() {
   x_committed_ = x_;
+  u_committed_ = u_;
   r_committed_ = r_;
   lambda_committed_ = lambda_;
 }
 
 void ShellModel::revert() {
   x_ = x_committed_;
+  u_ = u_committed_;
   r_ = r_committed_;
   lambda_ = lambda_committed_;
 }
 
 void ShellModel::reset() {
   x_ = mesh_.nodes;
+  u_.assign(mesh_.nodes.size(), Vec3::Zero());
   r_.assign(mesh_.nodes.size(), Mat3::Identity());
   lambda_ = 0.0;
   commit();

@@ -40,7 +40,8 @@ class ModelElement {
  public:
   virtual ~ModelElement() = default;
   /// Global internal force (18) and tangent (18 × 18) at current nodal
-  /// positions x and rotation matrices R.
+  /// positions x and rotation matrices R. Must be invariant to a common
+  /// translation of the three x (ShellModel passes positions relative to a node).
   virtual void force_and_tangent(const std::array<Vec3, 3>& x, const std::array<Mat3, 3>& r, Vec18& f,
                                  Mat18& k) const = 0;
   /// Centroidal stress resultants in the element's current local frame.
@@ -97,10 +98,13 @@ class ShellModel {
   // ---- state ----
   const std::vector<Vec3>& positions() const { return x_; }
   const std::vector<Mat3>& rotations() const { return r_; }
-  Vec3 displacement(int node) const { return x_[node] - mesh_.nodes[node]; }
+  /// u = x − X, kept as the state itself (full precision, not x − X rounded).
+  Vec3 displacement(int node) const { return u_[node]; }
   /// log(R_i): the total rotation vector of node i (|θ| ≤ π).
   Vec3 rotation_vector(int node) const;
-  /// Current positions and rotations of element e's nodes.
+  /// Current positions of element e's nodes RELATIVE to the reference position of
+  /// its first node, x_a − X_1 = (X_a − X_1) + u_a (elements are invariant to a
+  /// common translation; this keeps round-off at ε·h, not ε·|x|), and rotations.
   void element_state(int e, std::array<Vec3, 3>& x, std::array<Mat3, 3>& r) const;
 
   /// Newton correction on the free DOFs: x += Δu, R ← exp(Δφ) R. Throws
@@ -141,10 +145,11 @@ class ShellModel {
   int neq_ = 0;
   bool finalized_ = false;
   SparseAssembler assembler_;
-  std::vector<Vec3> x_;
+  std::vector<Vec3> x_;  // X + u (positions, for output and follower loads)
+  std::vector<Vec3> u_;  // displacements: the translational state
   std::vector<Mat3> r_;
   double lambda_ = 0.0;
-  std::vector<Vec3> x_committed_;
+  std::vector<Vec3> x_committed_, u_committed_;
   std::vector<Mat3> r_committed_;
   double lambda_committed_ = 0.0;
 };

@@ -22,6 +22,13 @@ class UmfPackWithInfo : public Eigen::UmfPackLU<SparseSolver::Matrix> {
   double rcond() const { return m_umfpackInfo(UMFPACK_RCOND); }
 };
 
+/// The same for CHOLMOD: cholmod_rcond, (min L_ii / max L_ii)² for LLᵀ, the measure
+/// UMFPACK's rcond gives for the same SPD matrix (u_ii = L_ii²).
+class CholmodWithRcond : public Eigen::CholmodSupernodalLLT<SparseSolver::Matrix, Eigen::Lower> {
+ public:
+  double rcond() { return m_cholmodFactor ? cholmod_rcond(m_cholmodFactor, &cholmod()) : 0.0; }
+};
+
 std::string hint(const std::string& context) {
   return fmt::format(
       "{}: the matrix is singular; the model is probably not constrained enough (a rigid-body "
@@ -35,7 +42,7 @@ std::string hint(const std::string& context) {
 
 struct SparseSolver::Impl {
   UmfPackWithInfo lu;
-  Eigen::CholmodSupernodalLLT<Matrix, Eigen::Lower> chol;
+  CholmodWithRcond chol;
   // pattern signature of the last analysis
   Eigen::Index rows = -1;
   Eigen::Index nnz = -1;
@@ -89,9 +96,14 @@ void SparseSolver::factorize(const Matrix& a) {
                rcond_);
   } else {
     m.chol.factorize(a);
-    rcond_ = std::numeric_limits<double>::quiet_NaN();
     if (m.chol.info() != Eigen::Success)
       throw NumericalError(fmt::format("{} (CHOLMOD: not positive definite)", hint(context_)));
+    // A singular positive semidefinite matrix (free rigid-body modes) may factorise
+    // with round-off-sized positive pivots; reject it like UMFPACK does.
+    rcond_ = m.chol.rcond();
+    if (!(rcond_ >= min_rcond_))
+      throw NumericalError(
+          fmt::format("{} (CHOLMOD: rcond = {:.3g}, limit {:.1g})", hint(context_), rcond_, min_rcond_));
   }
   factorized_ = true;
 }

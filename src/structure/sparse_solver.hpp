@@ -11,7 +11,7 @@
 // number of non-zeros or index arrays) changes.
 //
 // Failures: a structurally or numerically singular matrix (UMFPACK's status,
-// or its reciprocal condition estimate rcond below `min_rcond`; CHOLMOD's
+// or the reciprocal condition estimate rcond below `min_rcond`, for both; CHOLMOD's
 // "not positive definite") and any non-finite entry throw fsi::NumericalError
 // with a message that says the model is probably not constrained enough.
 
@@ -43,8 +43,8 @@ class SparseSolver {
   /// result is not finite.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
 
-  /// UMFPACK's reciprocal condition estimate of the last factorisation
-  /// (min |u_ii| / max |u_ii|); NaN for CHOLMOD.
+  /// Reciprocal condition estimate of the last factorisation: UMFPACK's
+  /// min |u_ii| / max |u_ii|, CHOLMOD's (min L_ii / max L_ii)² (the same measure).
   double rcond() const { return rcond_; }
   /// Factorisations with rcond below this are rejected as numerically singular
   /// (default 1e-14: ~50 ε, below any meaningful shell stiffness ratio).

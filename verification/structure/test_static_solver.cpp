@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/error.hpp"
 #include "io/surface_mesher.hpp"
@@ -14,6 +16,7 @@
 #include "structure/boundary_conditions.hpp"
 #include "structure/loads.hpp"
 #include "structure/shell_model.hpp"
+#include "structure/sparse_solver.hpp"
 #include "support/report.hpp"
 
 namespace {
@@ -147,13 +150,16 @@ std::shared_ptr<IsotropicSection> strip_section(double nu = 0.0) {
   return std::make_shared<IsotropicSection>(1.2e6, nu, 0.1, 0.0);
 }
 
-ShellModel cantilever(double L, double b, int nx, int ny) {
+// Clamped at its edge xmin; the mesh moved by shift_x along x.
+ShellModel cantilever(double L, double b, int nx, int ny, double shift_x = 0.0) {
   io::PlateParams p;
   p.lx = L;
   p.ly = b;
   p.nx = nx;
   p.ny = ny;
-  ShellModel m(io::make_plate(p), strip_section());
+  io::TriMesh mesh = io::make_plate(p);
+  for (auto& x : mesh.nodes) x.x() += shift_x;
+  ShellModel m(std::move(mesh), strip_section());
   BoundaryCondition bc;
   bc.group = "xmin";
   bc.type = BcType::clamped;
@@ -222,6 +228,47 @@ TEST(Newton, RollUpQuarterMomentQuadraticAndExact) {
     worst = std::min(worst, final_order(st.iterations, 1e-8));
   }
   EXPECT_TRUE(fsi::testing::report_at_least("Newton: roll-up α = π/2", "observed order", worst, 1.5));
+}
+
+// The round-off floor of the Newton residual on the slender Sze strip (L = 10, h = 0.1,
+// E = 1.2e6) under a small axial end load, 0.02 P_cr (P_cr = π² EI / 4L²): the
+// membrane strain is ~5e-7, so the CR internal force is a small difference of
+// O(element size) local coordinates. With positions handed to the element in absolute
+// coordinates the floor was ~ε|x| E t per DOF: 2.1e-8 of |q| at the origin, 2.3e-6
+// with the strip moved to x = 990 (so the default tolerance 1e-8 was out of reach).
+// Positions relative to the element (ShellModel::element_state) make it ~ε h E t.
+double residual_floor(double shift_x) {
+  ShellModel m = cantilever(10.0, 1.0, 16, 2, shift_x);
+  const double ei = 1.2e6 * 0.1 * 0.1 * 0.1 / 12.0,
+               p_cr = std::numbers::pi * std::numbers::pi * ei / (4.0 * 100.0);
+  LoadSet loads(m);
+  loads.add_line_load("xmax", Vec3(-0.02 * p_cr, 0.0, 0.0));  // b = 1: N/m = N
+  ShellStaticSystem sys(m, loads);
+  SparseSolver solver(SparseSolver::Kind::lu);
+  VecX r, q;
+  std::vector<double> rel;
+  sys.set_load_factor(1.0);
+  for (int it = 0; it < 10; ++it) {  // plain Newton, past convergence: the floor
+    sys.evaluate(1.0, r, q, true);
+    rel.push_back(r.norm() / q.norm());
+    solver.factorize(sys.tangent());
+    sys.apply_increment(solver.solve(-r));
+  }
+  // Iterations 3..9: Newton has converged after 2 (linear regime); the rest is noise.
+  return *std::max_element(rel.begin() + 3, rel.end());
+}
+
+TEST(Newton, ResidualFloorIsIndependentOfTheMeshPosition) {
+  const double at_origin = residual_floor(0.0), far = residual_floor(990.0);
+  // Measured 3.8e-9 and 3.4e-9 (before: 2.1e-8 and 2.3e-6). The default tolerance
+  // 1e-8 must be reachable; a factor 3 between the two allows for the random
+  // round-off pattern (absolute coordinates gave a factor 100 here).
+  EXPECT_TRUE(fsi::testing::report_at_most("Newton floor: Sze strip, 0.02 P_cr axial, at the origin",
+                                           "max |r| / |q| after convergence", at_origin, 1e-8));
+  EXPECT_TRUE(fsi::testing::report_at_most("Newton floor: Sze strip, 0.02 P_cr axial, moved to x = 990",
+                                           "max |r| / |q| after convergence", far, 1e-8));
+  EXPECT_TRUE(fsi::testing::report_at_most("Newton floor: Sze strip, 0.02 P_cr axial",
+                                           "floor ratio moved / at origin", far / at_origin, 3.0));
 }
 
 TEST(Newton, UnconstrainedModelGivesClearError) {
