@@ -267,6 +267,13 @@ void write_mode_files(const CaseFile& c, io::OutputDir& out, const std::string& 
     }
     return (hi - lo).norm();
   }();
+  // The prestressed equilibrium: positions x and static displacement x − X.
+  std::vector<Vec3> x_eq, u_eq;
+  if (prestressed)
+    for (int i = 0; i < model.num_nodes(); ++i) {
+      x_eq.push_back(prestressed->segment<3>(static_cast<Eigen::Index>(i) * 12));
+      u_eq.push_back(x_eq.back() - model.mesh().nodes[i]);
+    }
   freqs.clear();
   for (int j = 0; j < num_modes; ++j) {
     freqs.push_back(r.frequency_hz[j]);
@@ -285,8 +292,13 @@ void write_mode_files(const CaseFile& c, io::OutputDir& out, const std::string& 
     for (auto& x : u) x *= s;
     for (auto& x : th) x *= s;
     const std::string file = fmt::format("{}_mode_{:02d}.vtu", name, j + 1);
-    io::write_vtu(out.file(file), model.mesh(),
-                  {io::VtkArray::vector("displacement", u), io::VtkArray::vector("rotation", th)});
+    if (prestressed)  // drawn on the equilibrium the modes belong to; warp by either field
+      io::write_vtu(out.file(file), x_eq, model.mesh().triangles,
+                    {io::VtkArray::vector("displacement", u), io::VtkArray::vector("rotation", th),
+                     io::VtkArray::vector("prestress_displacement", u_eq)});
+    else
+      io::write_vtu(out.file(file), model.mesh(),
+                    {io::VtkArray::vector("displacement", u), io::VtkArray::vector("rotation", th)});
     pvd.add(static_cast<double>(j + 1), file);
   }
 }
@@ -362,8 +374,9 @@ void declare_modal_case(CaseSchema& s) {
                  "prestress Newton convergence: |r| / |λ q| (relative residual norm)", "", 1e-8))
       .positive();
   s.add(real_key("prestress.tol_energy",
-                 "prestress Newton convergence: |δuᵀ r| / |δu₀ᵀ r₀| (relative energy norm); small loads "
-                 "on a stiff model may need larger tolerances (round-off floor of the residual)",
+                 "prestress Newton convergence: |δuᵀ r| / |δu₀ᵀ r₀| (relative energy norm); very small "
+                 "loads on a stiff model may need larger tolerances (the residual's round-off floor is "
+                 "~ε h E t per DOF, h the element size)",
                  "", 1e-16))
       .positive();
 }

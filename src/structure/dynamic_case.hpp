@@ -30,7 +30,10 @@
 // first brought to static equilibrium under them (solve_newton, `prestress.steps`
 // equal load steps, default tolerances), and the modes are those of the tangent
 // stiffness at that state (CR element tangent, geometric stiffness included,
-// symmetrised) and the mass at that state. Without [[load]] nothing changes.
+// symmetrised) and the mass at that state. The mode-shape VTK files are then drawn
+// on that equilibrium configuration, with the static displacement as the point field
+// "prestress_displacement" next to the mode's "displacement" (warp by either).
+// Without [[load]] nothing changes.
 
 #include <array>
 #include <string>

@@ -137,12 +137,12 @@ namespace {
 // clamped at x = 0, with an axial line load n = P/b [N/m] on the edge x = L (tension > 0).
 constexpr double kE = 1.2e6, kL = 10.0, kB = 1.0, kH = 0.1, kRho = 3.1314e-4;
 constexpr int kNx = 16, kSteps = 4;
-// Newton tolerances of the prestress: at loads ~0.1 P_cr the residual of this slender
-// strip stalls at ~1e-6 relative (round-off floor of f_int; the default 1e-8 is not
-// reached), so 1e-5 (energy ~ its square, 1e-10). A residual of 1e-5 |P| changes the
-// membrane force, hence ω², by ~1e-5 × 0.1 relative: far below the 3% bound below,
-// and the dense reference uses the very same state.
-constexpr double kTolResidual = 1e-5, kTolEnergy = 1e-10;
+// Newton tolerances of the prestress: the defaults (1e-8, 1e-16). The residual's
+// round-off floor on this slender strip is ~4e-9 relative at the first load step of
+// 0.05 P_cr (ε h E t per DOF; it was ~1e-7 with absolute coordinates in the element,
+// when this test needed 1e-5, see test_static_solver's floor test). The dense
+// reference uses the very same state.
+constexpr double kTolResidual = 1e-8, kTolEnergy = 1e-16;
 
 std::string fmt_case(double p) {
   char load[160] = "";
@@ -153,7 +153,7 @@ std::string fmt_case(double p) {
          std::to_string(kNx) +
          "\nny = 2\n[material]\nE = 1.2e6\nnu = 0.0\nthickness = 0.1\ndensity = 3.1314e-4\n[[bc]]\ngroup = "
          "\"xmin\"\n[modal]\nnum_modes = 1\n[prestress]\nsteps = " +
-         std::to_string(kSteps) + "\ntol_residual = 1e-5\ntol_energy = 1e-10\n" + load;
+         std::to_string(kSteps) + "\ntol_residual = 1e-8\ntol_energy = 1e-16\n" + load;
 }
 
 // ω1² [rad²/s²] from the shell_modal case runner (no [[load]] when p == 0).
@@ -177,10 +177,8 @@ double case_omega2(double p) {
   return w * w;
 }
 
-// The same model built here, brought to equilibrium with solve_newton, and the
-// lowest ω² of the DENSE generalised problem K_t φ = ω² M φ (Eigen, not Spectra)
-// from ShellDynamics::matrices at that state (K_t symmetrised, as the case does).
-double dense_omega2(double p) {
+// The strip of the case text, clamped at x = 0.
+ShellModel strip_model() {
   io::PlateParams pp;
   pp.lx = kL;
   pp.ly = kB;
@@ -192,6 +190,24 @@ double dense_omega2(double p) {
   bc.type = BcType::clamped;
   apply(bc, model);
   model.finalize();
+  return model;
+}
+
+// Static equilibrium under `loads` with the case's prestress Newton settings.
+void solve_prestress(ShellModel& model, const LoadSet& loads) {
+  ShellStaticSystem system(model, loads);
+  NewtonOptions no;
+  no.steps = kSteps;
+  no.tol_residual = kTolResidual;
+  no.tol_energy = kTolEnergy;
+  solve_newton(system, no);
+}
+
+// The same model built here, brought to equilibrium with solve_newton, and the
+// lowest ω² of the DENSE generalised problem K_t φ = ω² M φ (Eigen, not Spectra)
+// from ShellDynamics::matrices at that state (K_t symmetrised, as the case does).
+double dense_omega2(double p) {
+  ShellModel model = strip_model();
   ShellDynamicsOptions o;
   o.drilling_inertia = 1.0;
   ShellDynamics problem(model, nullptr, o);
@@ -199,12 +215,7 @@ double dense_omega2(double p) {
   if (p != 0.0) {
     LoadSet loads(model);
     loads.add_line_load("xmax", Vec3(p / kB, 0.0, 0.0));
-    ShellStaticSystem system(model, loads);
-    NewtonOptions no;
-    no.steps = kSteps;
-    no.tol_residual = kTolResidual;
-    no.tol_energy = kTolEnergy;
-    solve_newton(system, no);
+    solve_prestress(model, loads);
     for (int i = 0; i < model.num_nodes(); ++i) {
       q.segment<3>(12 * i) = model.positions()[i];
       Eigen::Map<Mat3>(q.data() + 12 * i + 3) = model.rotations()[i];
@@ -252,4 +263,82 @@ TEST(ShellModal, AxialPrestressShiftsFirstBending) {
   const double c = (w2[4] - w2[2]) / (2.0 * 0.05 * w0);
   EXPECT_TRUE(fsi::testing::report_at_most("prestressed strip", "rel. error of dω²/dP vs beam c = 0.92765",
                                            std::abs(c - 0.92765) / 0.92765, 3e-2));
+}
+
+namespace {
+
+// The numbers of a VTU data array: after `marker` (e.g. "<Points>" or Name="x"), up
+// to the next </DataArray>.
+std::vector<double> vtu_array(const std::string& xml, const std::string& marker) {
+  const auto at = xml.find(marker);
+  if (at == std::string::npos) return {};
+  // An element marker (<Points>) precedes its DataArray; an attribute is inside it.
+  const auto tag = marker[0] == '<' ? xml.find("<DataArray", at) : at;
+  const auto begin = xml.find('>', tag) + 1;
+  std::stringstream ss(xml.substr(begin, xml.find("</DataArray>", begin) - begin));
+  std::vector<double> v;
+  for (double x; ss >> x;) v.push_back(x);
+  return v;
+}
+
+}  // namespace
+
+// Prestressed modes are drawn on the equilibrium: the VTK points of the mode files
+// are X + u_static, with u_static (from the test's own Newton solve of the same
+// loads) also as the point field "prestress_displacement".
+TEST(ShellModal, PrestressedModeShapesAreWrittenOnTheEquilibrium) {
+  // A transverse tip load that bends the strip visibly (PL³/3EI = 0.17 m = 1.7% L)
+  // plus the axial load of the case above.
+  const double pz = 0.05, px = 0.1;
+  std::string toml = fmt_case(px);
+  toml += "[[load]]\ntype = \"line\"\ngroup = \"xmax\"\nvalue = [0.0, 0.0, " + std::to_string(pz) + "]\n";
+  CaseSchema schema;
+  schema.add(string_key("case.type", "kind", std::nullopt, {"shell_modal"})).required();
+  schema.add(string_key("case.name", "name", "case"));
+  declare_modal_case(schema);
+  const CaseFile c = CaseFile::parse(toml, "prestress.toml", schema);
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("fsi_prestress_vtk_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+  std::filesystem::remove_all(dir);
+  io::OutputDir out(dir);
+  run_modal_case(c, out);
+  out.commit();
+  std::ifstream in(dir / "strip_mode_01.vtu");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string xml = ss.str();
+  std::filesystem::remove_all(dir);
+
+  // The same equilibrium, solved here.
+  ShellModel model = strip_model();
+  LoadSet loads(model);
+  loads.add_line_load("xmax", Vec3(px / kB, 0.0, 0.0));
+  loads.add_line_load("xmax", Vec3(0.0, 0.0, pz));
+  solve_prestress(model, loads);
+
+  const std::vector<double> pts = vtu_array(xml, "<Points>");
+  const std::vector<double> pre = vtu_array(xml, "Name=\"prestress_displacement\"");
+  const std::vector<double> mode = vtu_array(xml, "Name=\"displacement\"");
+  const std::size_t n = static_cast<std::size_t>(model.num_nodes());
+  ASSERT_EQ(pts.size(), 3 * n);
+  ASSERT_EQ(pre.size(), 3 * n);
+  ASSERT_EQ(mode.size(), 3 * n);
+  double worst = 0.0, umax = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 u = model.displacement(static_cast<int>(i));
+    const Vec3 x = model.mesh().nodes[i] + u;
+    umax = std::max(umax, u.norm());
+    for (int d = 0; d < 3; ++d) {
+      worst = std::max(worst, std::abs(pts[3 * i + d] - x[d]));
+      worst = std::max(worst, std::abs(pre[3 * i + d] - u[d]));
+    }
+  }
+  // The static state is visibly deformed (not the undeformed mesh) ...
+  EXPECT_TRUE(
+      fsi::testing::report_at_least("prestressed mode VTK", "max static displacement / L", umax / kL, 1e-2));
+  // ... and the case's Newton run is the same deterministic computation as this one, so
+  // the points agree to the round-off of x − X (ε |x| ~ 2e-15; VTK values round-trip).
+  EXPECT_TRUE(fsi::testing::report_at_most("prestressed mode VTK",
+                                           "max |VTK point - (X + u_static)|, |prestress_displacement - u|",
+                                           worst / kL, 1e-12));
 }
