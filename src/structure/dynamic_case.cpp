@@ -89,6 +89,45 @@ ShellModel build_model(const CaseFile& c, bool need_support) {
   return model;
 }
 
+// The case's [[load]] tables as dead loads; follower pressure is an InputError (its
+// load stiffness is not in `tangent`).
+void add_dead_case_loads(const CaseFile& c, const ShellModel& model, LoadSet& loads,
+                         const std::string& analysis, const std::string& tangent) {
+  add_case_loads(c, loads, model.section().mass_per_area());
+  if (loads.has_follower())
+    throw InputError(fmt::format(
+        "{} load[].follower: follower pressure is not supported {} (its load stiffness is not in {}); use "
+        "dead loads (follower = false)",
+        c.file().string(), analysis, tangent));
+}
+
+// [load_factor]: the time function λ(t) of the [[load]] tables (shell_dynamic).
+LoadHistory read_load_history(const CaseFile& c, bool have_loads) {
+  const std::string type = c.string("load_factor.type");
+  if (!have_loads && c.has("load_factor.type"))
+    c.fail("load_factor.type", "scales the [[load]] tables, but none is given");
+  LoadHistory h;
+  h.type = type == "step"   ? LoadHistory::Type::step
+           : type == "ramp" ? LoadHistory::Type::ramp
+           : type == "sine" ? LoadHistory::Type::sine
+                            : LoadHistory::Type::constant;
+  const auto only_for = [&](const char* key, const char* for_type, double& value, bool required) {
+    if (type == for_type) {
+      if (required) c.require(key, fmt::format("with load_factor.type = \"{}\"", for_type));
+      if (c.has(key)) value = c.real(key);
+    } else if (c.has(key)) {
+      c.fail(key,
+             fmt::format("is only used with load_factor.type = \"{}\" (type is \"{}\")", for_type, type));
+    }
+  };
+  only_for("load_factor.ramp_time", "ramp", h.ramp_time, true);
+  only_for("load_factor.frequency", "sine", h.frequency, true);
+  only_for("load_factor.phase", "sine", h.phase, false);
+  h.phase *= std::numbers::pi / 180.0;
+  validate(h, c.file().string() + " [load_factor]");
+  return h;
+}
+
 InertiaOptions inertia_options(const CaseFile& c) {
   InertiaOptions o;
   o.distribution =
@@ -345,6 +384,18 @@ void declare_dynamic_case(CaseSchema& s) {
   s.add(real_array_key("motion.direction", "plunge direction", "", 3, std::vector<double>{0, 0, 1}));
   s.add(real_array_key("motion.axis", "flapping axis", "", 3, std::vector<double>{1, 0, 0}));
   s.add(real_array_key("motion.pivot", "a point of the flapping axis", "m", 3, std::vector<double>{0, 0, 0}));
+  declare_load_keys(s);
+  s.add(string_key("load_factor.type",
+                   "time function λ(t) of the [[load]] tables (dead loads; f_ext = λ(t) × loads): constant: "
+                   "λ = 1; step: λ = 1 for t ≥ 0 (suddenly applied at t = 0); ramp: λ = t / ramp_time, "
+                   "then 1; sine: λ = sin(2π f t + φ)",
+                   "constant", {"constant", "step", "ramp", "sine"}));
+  s.add(real_key("load_factor.ramp_time", "type = \"ramp\": time in which λ rises from 0 to 1", "s",
+                 std::nullopt))
+      .positive();
+  s.add(real_key("load_factor.frequency", "type = \"sine\": frequency f of λ", "Hz", std::nullopt))
+      .positive();
+  s.add(real_key("load_factor.phase", "type = \"sine\": phase φ of λ (default 0)", "deg", std::nullopt));
   s.add(integer_key("modal.num_modes", "in-vacuo modes computed first (0: none)", 0)).range(0, 1000);
   s.add(real_key("response.periods", "periods at the end of the run fitted for amplitude and phase", "", 2.0))
       .positive();
@@ -458,6 +509,10 @@ DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool 
   ShellDynamicsOptions so;
   so.inertia = inertia_options(c);
   so.frame = c.string("inertia.frame") == "absolute" ? MotionFrame::absolute : MotionFrame::moving;
+  LoadSet loads(model);
+  add_dead_case_loads(c, model, loads, "in shell_dynamic", "the dynamic tangent");
+  so.load_history = read_load_history(c, !loads.empty());
+  const LoadSet* case_loads = loads.empty() ? nullptr : &loads;
 
   struct RunPlan {
     double kg, f, dt;
@@ -492,7 +547,7 @@ DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool 
   }
   // Integrator parameters are checked (α range, tolerances) here, before output.
   {
-    ShellDynamics probe(model, plans[0].motion, so);
+    ShellDynamics probe(model, plans[0].motion, so, case_loads);
     HhtIntegrator check(probe, ho);
   }
   const long every = c.integer("output.every"), vtk_every = c.integer("output.vtk_every");
@@ -520,6 +575,14 @@ DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool 
     for (double x : dir) h.real(x);
     for (double x : axis) h.real(x);
     for (double x : piv) h.real(x);
+    if (case_loads) {  // only with loads: checkpoints of load-free cases keep their fingerprint
+      const VecX f = model.reduce(loads.reference_full());
+      h.text("loads");
+      h.bytes(f.data(), static_cast<std::size_t>(f.size()) * sizeof(double));
+      h.integer(static_cast<long>(so.load_history.type));
+      for (double x : {so.load_history.ramp_time, so.load_history.frequency, so.load_history.phase})
+        h.real(x);
+    }
     return h.h;
   };
   const auto ck_file = out.dir() / (name + ".checkpoint");
@@ -545,7 +608,7 @@ DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool 
   for (std::size_t run = 0; run < plans.size(); ++run) {
     const RunPlan& p = plans[run];
     const std::string tag = sweep ? fmt::format("{}_kG{}", name, run + 1) : name;
-    ShellDynamics problem(model, p.motion, so);
+    ShellDynamics problem(model, p.motion, so, case_loads);
     HhtIntegrator hht(problem, ho);
     std::vector<std::string> columns{"step", "time", "iterations", "root_uz"};
     for (const auto& pt : points)
@@ -682,14 +745,8 @@ std::vector<double> run_modal_case(const CaseFile& c, io::OutputDir& out) {
   ShellDynamicsOptions o;
   o.inertia = inertia_options(c);
   o.drilling_inertia = 1.0;  // SPD mass (shell_dynamics.hpp)
-  const std::string where = c.file().string();
   LoadSet loads(model);
-  add_case_loads(c, loads, model.section().mass_per_area());
-  if (loads.has_follower())
-    throw InputError(
-        fmt::format("{} load[].follower: follower pressure is not supported for a prestressed "
-                    "modal analysis (its load stiffness is not in the modal K); use dead loads",
-                    where));
+  add_dead_case_loads(c, model, loads, "for a prestressed modal analysis", "the modal K");
   ShellDynamics problem(model, nullptr, o);
   std::vector<double> f;
   if (loads.empty()) {

@@ -10,6 +10,11 @@
 // tip amplitude ratio and phase lag (definition below) — and [modal] num_modes > 0
 // first writes the in-vacuo natural frequencies (<name>_frequencies.csv).
 //
+// External loads: the shell_static [[load]] tables (dead loads only; follower
+// pressure is an InputError, its load stiffness is not in the dynamic tangent),
+// scaled in time by [load_factor] type = constant | step | ramp | sine (LoadHistory,
+// shell_dynamics.hpp). The [modal] modes are those of the unloaded structure.
+//
 // Tip response (first harmonic, least squares): over the last `response.periods`
 // periods, fit z(t) ≈ C + A cos ωt + B sin ωt to the absolute vertical
 // displacement of the root and of each output point; amplitude a = √(A² + B²),

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "core/error.hpp"
 #include "core/rotation.hpp"
@@ -28,6 +29,31 @@ Vec3 position_of(const VecX& q, int node) {
 
 }  // namespace
 
+double LoadHistory::operator()(double t) const {
+  switch (type) {
+    case Type::constant:
+      return 1.0;
+    case Type::step:
+      return t >= 0.0 ? 1.0 : 0.0;
+    case Type::ramp:
+      return t <= 0.0 ? 0.0 : std::min(t / ramp_time, 1.0);
+    case Type::sine:
+      return std::sin(2.0 * std::numbers::pi * frequency * t + phase);
+  }
+  return 1.0;
+}
+
+void validate(const LoadHistory& h, const std::string& where) {
+  if (h.type == LoadHistory::Type::ramp && !(h.ramp_time > 0.0 && std::isfinite(h.ramp_time)))
+    throw InputError(fmt::format("{}: ramp_time = {} is not allowed; a ramp needs a finite ramp_time > 0 [s]",
+                                 where, h.ramp_time));
+  if (h.type == LoadHistory::Type::sine && !(h.frequency > 0.0 && std::isfinite(h.frequency)))
+    throw InputError(fmt::format(
+        "{}: frequency = {} is not allowed; a sine needs a finite frequency > 0 [Hz]", where, h.frequency));
+  if (!std::isfinite(h.phase))
+    throw InputError(fmt::format("{}: phase = {} is not allowed; it must be finite", where, h.phase));
+}
+
 ShellDynamics::ShellDynamics(ShellModel& model, std::shared_ptr<const BaseMotion> motion,
                              const ShellDynamicsOptions& options, const LoadSet* loads)
     : model_(model),
@@ -48,6 +74,7 @@ ShellDynamics::ShellDynamics(ShellModel& model, std::shared_ptr<const BaseMotion
         "shell dynamics: the absolute frame supports motion types \"plunge\" and \"none\" only; use the "
         "moving "
         "frame for \"flap\"");
+  validate(options_.load_history, "shell dynamics: load history");
   f_ext_ = VecX::Zero(model_.num_equations());
   if (loads) {
     if (loads->has_follower())
@@ -240,7 +267,7 @@ void ShellDynamics::evaluate(const VecX& q, const VecX& v, const VecX& a, double
       c_asm_.add_matrix(e, ce);
     }
   });
-  out.static_residual = f_int - f_ext_;
+  out.static_residual = f_int - options_.load_history(t) * f_ext_;
   out.inertia_force = std::move(f_in);
   if (tangents) {
     out.stiffness = k_asm_.matrix();

@@ -20,11 +20,14 @@
 //            (plunge or none only), and their velocity/acceleration enter f_k.
 // Absolute positions: x_abs = pivot + R_p (x − pivot) + u_p for the moving frame.
 //
-// External loads: the dead loads of a LoadSet (follower loads are rejected),
-// constant in time. Constrained DOFs must have zero prescribed values.
+// External loads: the dead loads q of a LoadSet (follower loads are rejected: their
+// load stiffness is not in the dynamic tangent), scaled by a load factor λ(t)
+// (LoadHistory: constant by default), f_ext(t) = λ(t) q. Constrained DOFs must have
+// zero prescribed values.
 
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/types.hpp"
@@ -41,6 +44,23 @@ class LoadSet;
 
 enum class MotionFrame { moving, absolute };
 
+/// Load factor λ(t) of the external loads.
+struct LoadHistory {
+  enum class Type {
+    constant,  ///< λ = 1
+    step,      ///< λ = 1 for t ≥ 0, 0 before (suddenly applied at t = 0)
+    ramp,      ///< λ = t / ramp_time for 0 ≤ t ≤ ramp_time, then 1 (0 before)
+    sine       ///< λ = sin(2π f t + φ)
+  };
+  Type type = Type::constant;
+  double ramp_time = 0.0;  ///< ramp [s], > 0
+  double frequency = 0.0;  ///< sine: f [Hz], > 0
+  double phase = 0.0;      ///< sine: φ [rad]
+  double operator()(double t) const;
+};
+/// Throws InputError (naming `where`) for ramp_time ≤ 0 with a ramp or f ≤ 0 with a sine.
+void validate(const LoadHistory& h, const std::string& where);
+
 struct ShellDynamicsOptions {
   InertiaOptions inertia;  ///< consistent/lumped, corotational/linear
   MotionFrame frame = MotionFrame::moving;
@@ -50,6 +70,8 @@ struct ShellDynamicsOptions {
   /// analysis needs an SPD M and uses κ = 1 (the drilling modes are then finite;
   /// bending modes do not involve the drilling DOF of a flat plate).
   double drilling_inertia = 0.0;
+  /// λ(t) of the LoadSet given to ShellDynamics (unused without loads).
+  LoadHistory load_history;
 };
 
 class ShellDynamics final : public DynamicProblem {
