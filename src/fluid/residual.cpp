@@ -164,6 +164,7 @@ void Residual::face_fluxes(int b, int d, const Field& q, Field& flux) const {
   const std::ptrdiff_t s1 = lay.stride(t1), s2 = lay.stride(t2);
   const bool visc = viscous();
   const auto& sv = blk.face_vectors(d);
+  const auto& centres = blk.centres();
   const double* weights =
       visc ? grad_weights_[static_cast<std::size_t>(b)][static_cast<std::size_t>(d)].data() : nullptr;
   ParallelErrors errors;
@@ -179,8 +180,11 @@ void Residual::face_fluxes(int b, int d, const Field& q, Field& flux) const {
             out.setZero();
             continue;
           }
+          // centre distance across the face: the limiter's ε = (K h)³σ² (reconstruction.hpp)
+          const double h =
+              (centres[static_cast<std::size_t>(c)] - centres[static_cast<std::size_t>(c - s)]).norm();
           const FaceStates st = muscl_face_states(cell_q(q, c - 2 * s), cell_q(q, c - s), cell_q(q, c),
-                                                  cell_q(q, c + s), options_.muscl);
+                                                  cell_q(q, c + s), options_.muscl, h);
           const double ur = face_reference_velocity(b, c - s, c);
           Vec5 f = roe_flux(st.left, st.right, area, ur, gas_, options_.roe);
           if (visc) {

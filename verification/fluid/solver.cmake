@@ -12,8 +12,9 @@ foreach(_m IN ITEMS 05 005)
   else()
     set(_mach 0.05)
   endif()
+  # m05 also runs the study with van Albada's limiter (about 2 x 25 s on one core).
   fsi_add_test(test_mms_m${_m} SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_mms.cpp
-               LABELS verification TIMEOUT 180 LIBS fsi_fluid)
+               LABELS verification TIMEOUT 300 LIBS fsi_fluid)
   target_compile_definitions(test_mms_m${_m} PRIVATE FSI_MMS_MACH=${_mach})
   add_test(NAME test_mms_m${_m}_long COMMAND test_mms_m${_m} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
   set_tests_properties(test_mms_m${_m}_long PROPERTIES LABELS "verification;long" TIMEOUT 3600

@@ -48,9 +48,9 @@ BumpRun run_bump(double mach, bool precondition, int max_iterations, double drop
   BoundaryConditions bcs(g, fs);
   SpatialOptions so;
   so.set_preconditioning(precondition);
-  // Smooth subsonic flow: the unlimited kappa = 1/3 scheme (a limiter is not needed and
-  // van Albada's switch near flat regions stalls the residual around 1e-7).
-  so.muscl.limiter = Limiter::none;
+  // kappa = 1/3 with van Albada's limiter (the default; its eps = (K h)^3 keeps it smooth,
+  // so the residual falls the 10 orders asserted below with the limiter on).
+  so.muscl.limiter = Limiter::van_albada;
   Residual res(g, fs.gas, so);
   FlowField q(g, fs.primitive);
   SteadyOptions o;

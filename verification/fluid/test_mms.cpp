@@ -132,3 +132,12 @@ std::vector<int> levels() {
 TEST(Mms, SecondOrderPreconditioned) {
   order_study(FSI_MMS_MACH, levels(), false);
 }
+
+// The same with van Albada's limiter on: with eps = (K h)^3 (reconstruction.hpp) it
+// leaves smooth extrema alone, so the design order 2 is kept, and the residual falls.
+TEST(Mms, SecondOrderPreconditionedVanAlbada) {
+  // M = 0.5 only: it doubles the program's run time (measured at M = 0.05 as well:
+  // L2 orders >= 1.9 there too).
+  if (FSI_MMS_MACH != 0.5) GTEST_SKIP() << "van Albada MMS study runs in test_mms_m05";
+  order_study(FSI_MMS_MACH, levels(), true);
+}

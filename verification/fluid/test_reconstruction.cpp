@@ -93,38 +93,57 @@ TEST(Reconstruction, SecondOrderOnSmoothData) {
   EXPECT_NEAR(rate, 1.0, 0.1);
 }
 
-TEST(Reconstruction, NoNewExtremaAtStepsAndOnRandomData) {
-  double worst = 0.0;
+// Largest excursion of the face values beyond [q_i, q_i+1], per variable and
+// absolute, over steps and random data, for the limiter's ε of a face of width h.
+Vec5 overshoot(double kappa, double h) {
+  Vec5 worst = Vec5::Zero();
   std::mt19937 g(41);
   std::uniform_real_distribution<double> r(-1.0, 1.0);
-  for (double kappa : kKappas) {
-    MusclOptions o;
-    o.kappa = kappa;
-    for (int trial = 0; trial < 400; ++trial) {
-      std::vector<Vec5> q(8);
-      for (int j = 0; j < 8; ++j) {
-        if (trial < 100) {  // steps of several heights at several positions
-          const double h = std::pow(10.0, trial % 7 - 3) * (trial % 2 ? 1 : -1);
-          q[j] = Vec5::Constant(j < 2 + trial % 5 ? 0.0 : h);
-        } else {  // random data, including extrema with |Δ₋| ≪ |Δ₊|
-          for (int k = 0; k < 5; ++k) q[j][k] = r(g) * std::pow(10.0, k - 2);
-        }
+  MusclOptions o;
+  o.kappa = kappa;
+  for (int trial = 0; trial < 400; ++trial) {
+    std::vector<Vec5> q(8);
+    for (int j = 0; j < 8; ++j) {
+      if (trial < 100) {  // steps of several heights at several positions
+        const double hs = std::pow(10.0, trial % 7 - 3) * (trial % 2 ? 1 : -1);
+        q[j] = Vec5::Constant(j < 2 + trial % 5 ? 0.0 : hs);
+      } else {  // random data, including extrema with |Δ₋| ≪ |Δ₊|
+        for (int k = 0; k < 5; ++k) q[j][k] = r(g) * std::pow(10.0, k - 2);
       }
-      for (int i = 1; i + 2 < 8; ++i) {
-        const FaceStates f = muscl_face_states(q[i - 1], q[i], q[i + 1], q[i + 2], o);
-        const Vec5 lo = q[i].cwiseMin(q[i + 1]), hi = q[i].cwiseMax(q[i + 1]);
-        const Vec5 span = (hi - lo).cwiseMax(Vec5::Constant(1e-300));
-        for (const Vec5& v : {f.left, f.right}) {
-          const Vec5 over = (v - hi).cwiseMax(lo - v).cwiseMax(Vec5::Zero());
-          worst = std::max(worst, over.cwiseQuotient(span).maxCoeff());
-        }
+    }
+    for (int i = 1; i + 2 < 8; ++i) {
+      const FaceStates f = muscl_face_states(q[i - 1], q[i], q[i + 1], q[i + 2], o, h);
+      const Vec5 lo = q[i].cwiseMin(q[i + 1]), hi = q[i].cwiseMax(q[i + 1]);
+      const Vec5 span = (hi - lo).cwiseMax(Vec5::Constant(1e-300));
+      for (const Vec5& v : {f.left, f.right}) {
+        const Vec5 over = (v - hi).cwiseMax(lo - v).cwiseMax(Vec5::Zero());
+        // ε = 0: relative to the jump (exactly bounded); ε > 0: absolute
+        worst = worst.cwiseMax(h > 0.0 ? over : over.cwiseQuotient(span));
       }
     }
   }
-  // Exactly bounded in exact arithmetic; rounding of q_i + δ may overshoot by
-  // an ulp of |q_i|, which for the random data is ≤ 1e4 ε of the span.
-  EXPECT_TRUE(fsi::testing::report_at_most("reconstruction: face values within [q_i, q_i+1]",
+  return worst;
+}
+
+TEST(Reconstruction, NoNewExtremaAtStepsAndOnRandomData) {
+  double worst = 0.0;
+  for (double kappa : kKappas) worst = std::max(worst, overshoot(kappa, 0.0).maxCoeff());
+  // ε = 0: exactly bounded in exact arithmetic; rounding of q_i + δ may overshoot
+  // by an ulp of |q_i|, which for the random data is ≤ 1e4 ε of the span.
+  EXPECT_TRUE(fsi::testing::report_at_most("reconstruction: face values within [q_i, q_i+1] (eps = 0)",
                                            "max overshoot / jump", worst, 1e-12));
+  // ε = (K h)³σ² > 0: where s > 0 against a slope Δ of the other sign, s|Δ| ≤
+  // ε|Δ|/(Δ² + ε) ≤ √ε/2, so the face value leaves the interval by at most
+  // (1 + |κ|)/4 · √ε/2 (reconstruction.hpp: no new extrema beyond O(√ε)).
+  const double h = 0.05;
+  MusclOptions o;
+  double ratio = 0.0;
+  for (double kappa : kKappas) {
+    const Vec5 bound = (1.0 + std::abs(kappa)) / 8.0 * limiter_epsilon(o, h).cwiseSqrt();
+    ratio = std::max(ratio, overshoot(kappa, h).cwiseQuotient(bound).maxCoeff());
+  }
+  EXPECT_TRUE(fsi::testing::report_at_most("reconstruction: overshoot with eps = (K h)^3",
+                                           "max overshoot / ((1+|kappa|) sqrt(eps)/8)", ratio, 1.0));
 }
 
 TEST(Reconstruction, OptionsAndFactor) {
@@ -132,16 +151,32 @@ TEST(Reconstruction, OptionsAndFactor) {
   o.kappa = 1.5;
   EXPECT_THROW(validate(o), InputError);
   o = {};
-  o.epsilon[2] = -1.0;
+  o.limiter_scale[2] = -1.0;
   EXPECT_THROW(validate(o), InputError);
-  // s is 1 for equal slopes, 0 for opposite or zero slopes, symmetric.
+  o = {};
+  o.limiter_k = -1.0;
+  EXPECT_THROW(validate(o), InputError);
+  // ε = 0: s is 1 for equal slopes, 0 for opposite or zero slopes, symmetric.
   EXPECT_EQ(van_albada_factor(2.0, 2.0, 0.0), 1.0);
   EXPECT_EQ(van_albada_factor(2.0, -1.0, 0.0), 0.0);
   EXPECT_EQ(van_albada_factor(0.0, 1.0, 0.0), 0.0);
   EXPECT_EQ(van_albada_factor(0.0, 0.0, 0.0), 0.0);
-  EXPECT_EQ(van_albada_factor(0.0, 1e-3, 1e-12), 0.0);      // flat side of a step, even with ε > 0
   EXPECT_DOUBLE_EQ(van_albada_factor(1.0, 3.0, 0.0), 0.6);  // 2·3/(1 + 9)
   EXPECT_DOUBLE_EQ(van_albada_factor(3.0, 1.0, 0.0), 0.6);
+  // ε > 0: slopes far below √ε are left alone whatever their signs (s ≈ 1), so s
+  // does not flip between 0 and 1 on noise in flat regions; the flat side of a
+  // step gets s = ε/(Δ² + ε).
+  EXPECT_NEAR(van_albada_factor(1e-9, -1e-9, 1e-12), 1.0, 1e-5);
+  EXPECT_NEAR(van_albada_factor(1e-9, 1e-9, 1e-12), 1.0, 1e-15);
+  EXPECT_DOUBLE_EQ(van_albada_factor(0.0, 1e-3, 1e-12), 1e-12 / (1e-6 + 1e-12));
+  EXPECT_EQ(van_albada_factor(1.0, -1.0, 1e-12), 0.0);  // an extremum far above √ε: first order
+  // ε = (K h)³ σ²
+  o = {};
+  o.limiter_k = 2.0;
+  o.limiter_scale << 3.0, 1.0, 1.0, 1.0, 0.5;
+  const Vec5 eps = limiter_epsilon(o, 0.1);
+  EXPECT_DOUBLE_EQ(eps[0], 0.008 * 9.0);
+  EXPECT_DOUBLE_EQ(eps[4], 0.008 * 0.25);
   o = {};
   o.limiter = Limiter::first_order;
   const FaceStates f =
