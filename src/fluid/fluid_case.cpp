@@ -61,7 +61,10 @@ void declare_fluid_steady_case(CaseSchema& s) {
   s.add(real_key("bc[].pressure", "outflow static pressure / p_inf", "", 1.0)).positive();
 
   s.add(bool_key("numerics.preconditioning", "Weiss-Smith low-Mach preconditioning", true));
+  s.add(real_key("numerics.preconditioning_floor", "reference velocity floor U_r >= value |u_inf|", "", 0.5))
+      .range(0.0, 1.0e3);
   s.add(real_key("numerics.kappa", "MUSCL kappa", "", 1.0 / 3.0)).range(-1.0, 1.0);
+  s.add(real_key("numerics.limiter_k", "van Albada eps = (K h)^3: K", "", 1.0)).range(0.0, 1.0e3);
   s.add(string_key("numerics.limiter", "MUSCL limiter", "van_albada", {"van_albada", "none", "first_order"}));
   s.add(real_key("numerics.entropy_fix", "Harten entropy fix fraction on u' +- c'", "", 0.0)).range(0.0, 1.0);
   s.add(string_key("numerics.scheme", "pseudo-time scheme", "adi", {"adi", "rk"}));
@@ -183,7 +186,9 @@ FluidSteadySetup read_fluid_steady_case(const CaseFile& c) {
   }
   s.grid = make_grid(c);
   s.spatial.set_preconditioning(c.boolean("numerics.preconditioning"));
+  s.spatial.preconditioner.free_stream_fraction = c.real("numerics.preconditioning_floor");
   s.spatial.muscl.kappa = c.real("numerics.kappa");
+  s.spatial.muscl.limiter_k = c.real("numerics.limiter_k");
   const std::string lim = c.string("numerics.limiter");
   s.spatial.muscl.limiter =
       lim == "none" ? Limiter::none : (lim == "first_order" ? Limiter::first_order : Limiter::van_albada);

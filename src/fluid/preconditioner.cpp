@@ -36,6 +36,10 @@ void validate(const PreconditionerOptions& o) {
     bad("pressure_coefficient", o.pressure_coefficient, "a finite value >= 0");
   if (!std::isfinite(o.cutoff) || !(o.cutoff > 0.0) || o.cutoff > 1.0)
     bad("cutoff", o.cutoff, "0 < value <= 1");
+  if (!std::isfinite(o.free_stream_fraction) || o.free_stream_fraction < 0.0)
+    bad("free_stream_fraction", o.free_stream_fraction, "a finite value >= 0");
+  if (!std::isfinite(o.free_stream_speed) || o.free_stream_speed < 0.0)
+    bad("free_stream_speed", o.free_stream_speed, "a finite value >= 0");
   if (!std::isfinite(o.unsteady_length) || o.unsteady_length < 0.0)
     bad("unsteady_length", o.unsteady_length, "a finite value >= 0");
   if (!std::isfinite(o.physical_time_step) || o.physical_time_step < 0.0)
@@ -43,14 +47,14 @@ void validate(const PreconditionerOptions& o) {
 }
 
 // Weiss & Smith (1995) eqs. 18-20 with the unsteady floor of Venkateswaran &
-// Merkle (1995); fluid.md §1.
+// Merkle (1995) and the free-stream floor of Turkel, Radespiel & Kroll (1997); fluid.md §1.
 double reference_velocity(const Vec5& q, const IdealGas& gas, const PreconditionerOptions& o,
                           double cell_size, double pressure_jump) {
   check_primitive(q, "reference_velocity");
   const double c = sound_speed(q, gas);
   if (!o.enabled) return c;
   const double rho = density(q, gas);
-  double ur = std::max(velocity(q).norm(), o.cutoff * c);
+  double ur = std::max({velocity(q).norm(), o.cutoff * c, o.free_stream_fraction * o.free_stream_speed});
   if (o.viscous_limit && cell_size > 0.0) ur = std::max(ur, gas.viscosity / (rho * cell_size));
   if (o.pressure_limit && pressure_jump > 0.0)
     ur = std::max(ur, o.pressure_coefficient * std::sqrt(pressure_jump / rho));

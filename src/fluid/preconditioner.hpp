@@ -22,13 +22,23 @@
 namespace fsi::fluid {
 
 /// Choice of the reference velocity U_r (fluid.md §1):
-/// U_r = min(c, max(|u|, ν/Δx, ε_p √(|Δp|/ρ), ε c, L/(πΔt))).
+/// U_r = min(c, max(|u|, K∞|u∞|, ν/Δx, ε_p √(|Δp|/ρ), ε c, L/(πΔt))).
 struct PreconditionerOptions {
   bool enabled = true;                ///< false: U_r = c (no preconditioning)
   bool viscous_limit = true;          ///< include ν/Δx (Weiss & Smith 1995 eq. 20)
   bool pressure_limit = true;         ///< include ε_p √(|Δp|/ρ) (Weiss & Smith 1995 eq. 19)
   double pressure_coefficient = 1.0;  ///< ε_p
   double cutoff = 1.0e-5;             ///< ε: U_r ≥ ε c (stagnation points)
+  /// Free-stream floor U_r ≥ K∞ |u∞| (Turkel, Radespiel & Kroll 1997, Comput.
+  /// Fluids 26:613-634: β² ≥ k₂M∞²; Darmofal & Schmid 1996, J. Comput. Phys.
+  /// 127:346-362, on the ill-conditioned eigenvectors of a local preconditioner
+  /// where U_r ≪ |u∞|). Without it U_r = |u| → 0 across a boundary layer (only
+  /// ν/Δx bounds it near the wall), and the pseudo-time iteration of a laminar
+  /// flat plate at Re_x ≈ 1e5 with second-order streamwise reconstruction has a
+  /// slowly growing mode in the layer (validation/fluid/blasius_convergence.md).
+  /// The floor keeps the low-Mach scaling (U_r ∝ |u∞| ≪ c); 0 disables it.
+  double free_stream_fraction = 0.5;
+  double free_stream_speed = 1.0;  ///< |u∞| in solver units (1 in the scaling of flow_conditions.hpp)
   /// Unsteady floor U_r ≥ L/(πΔt) (Venkateswaran & Merkle 1995); active when
   /// both are > 0. L is the reference length, Δt the physical time step.
   double unsteady_length = 0.0;

@@ -184,9 +184,15 @@ TEST(Preconditioner, ReferenceVelocityLimits) {
   EXPECT_NEAR(reference_velocity(q, fs.gas, o, 0.0, 9.0), 6.0, 1e-12);
   o.pressure_limit = false;
   EXPECT_NEAR(reference_velocity(q, fs.gas, o, 0.0, 9.0), 1.0, 1e-12);
-  // Cutoff ε c at a stagnation point.
+  // Free-stream floor K∞|u∞| = 0.5 (default) at a stagnation point, then K∞ = 0.7, |u∞| = 2.
   Vec5 q0 = q;
   q0.segment<3>(kU).setZero();
+  EXPECT_NEAR(reference_velocity(q0, fs.gas, o), 0.5, 1e-12);
+  o.free_stream_fraction = 0.7;
+  o.free_stream_speed = 2.0;
+  EXPECT_NEAR(reference_velocity(q0, fs.gas, o), 1.4, 1e-12);
+  // Cutoff ε c at a stagnation point (floor off).
+  o.free_stream_fraction = 0.0;
   o.cutoff = 1e-3;
   EXPECT_NEAR(reference_velocity(q0, fs.gas, o), 1e-3 * c, 1e-12);
   // Unsteady floor L/(πΔt) = 1/(π·0.01).
@@ -203,6 +209,9 @@ TEST(Preconditioner, ReferenceVelocityLimits) {
   EXPECT_THROW(validate(bad), InputError);
   bad = {};
   bad.pressure_coefficient = -1.0;
+  EXPECT_THROW(validate(bad), InputError);
+  bad = {};
+  bad.free_stream_fraction = -0.1;
   EXPECT_THROW(validate(bad), InputError);
   EXPECT_THROW(preconditioning_matrix(q, 0.0, fs.gas), NumericalError);
   EXPECT_THROW(preconditioning_matrix(q, std::nan(""), fs.gas), NumericalError);
