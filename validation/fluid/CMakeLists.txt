@@ -1,7 +1,7 @@
 # Fluid validation cases (helper: fluidval). Reference data in data/ (with a source column).
-# validation_blasius: 21 s with 1 thread, 187 s with 2 threads, both measured on the loaded shared machine.
-# validation_blasius: coarse + medium grid (default suite); validation_blasius_convergence:
-# the three-grid study (label long; FSI_WRITE_TABLES=1 rewrites blasius_convergence.md).
+# validation_blasius: coarse + medium grid (default suite), 6 s on one core (grids below the OpenMP
+# threshold run serially); validation_blasius_convergence: the four-grid study, about 3.5 min on one
+# core, 160 x 128 grid 158 s (label long; FSI_WRITE_TABLES=1 rewrites blasius_convergence.md).
 fsi_add_test(validation_blasius SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_blasius.cpp
              LABELS validation TIMEOUT 600 LIBS fsi_fluid)
 fsi_add_test(validation_blasius_convergence SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_blasius.cpp

@@ -13,7 +13,7 @@
 //
 // Default suite (validation_blasius): the coarse and medium grids, values on the
 // medium grid and the error decreasing from coarse to medium.
-// Full study (validation_blasius_convergence, labels validation long): three grids,
+// Full study (validation_blasius_convergence, labels validation long): four grids,
 // observed orders, and with FSI_WRITE_TABLES=1 the table
 // validation/fluid/blasius_convergence.md is rewritten.
 #include <gtest/gtest.h>
@@ -159,12 +159,15 @@ struct Level {
 };
 
 // Each level doubles the cells in both directions and halves the first cell.
-// Cells across δ99 at mid-plate (x = 0.5): coarse ~7, medium ~14, fine ~28.
+// Cells across δ99 at mid-plate (x = 0.5): coarse ~7, medium ~14, fine ~28, extra fine ~56.
+// Budgets: the runs stop at a residual drop of 1e-10 (measured: coarse 510, medium 647,
+// fine 674, extra fine 820 iterations); the budget is headroom.
 const std::vector<Level>& levels() {
   static const std::vector<Level> l = {
-      {"coarse", 4, 16, 16, 4.0e-4, 800},
-      {"medium", 8, 32, 32, 2.0e-4, 800},
-      {"fine", 16, 64, 64, 1.0e-4, 2400},
+      {"coarse", 4, 16, 16, 4.0e-4, 1200},
+      {"medium", 8, 32, 32, 2.0e-4, 1200},
+      {"fine", 16, 64, 64, 1.0e-4, 1600},
+      {"extra fine", 32, 128, 128, 5.0e-5, 2400},
   };
   return l;
 }
@@ -176,6 +179,7 @@ struct PlateResult {
   double drop = 1.0;
   double seconds = 0.0;
   double cf_error = 0.0;       // max over the middle of |C_f √Re_x / 0.664 − 1|, 0.664 = 2 f''(0)
+  double cf_edge_error = 0.0;  // the same with U_e for U∞ (PlateMeasure::cf_edge_ratio)
   double cf_mean_ratio = 0.0;  // mean of C_f √Re_x / (2 f''(0)) there
   std::array<double, 3> profile_error{};  // max |u/U − f'(η)| per station
   std::array<double, 3> station_x{};
@@ -187,7 +191,8 @@ struct PlateResult {
 // C_f √Re_x / (2 f''(0)) at the plate cells in the middle, and u/U_e with the Blasius
 // f'(η) at the cells of the three stations (η = y √(U_e/(ν x)) ≤ kEtaProfileMax).
 struct PlateMeasure {
-  std::vector<double> cf_ratio;
+  std::vector<double> cf_ratio;       // C_f √Re_x / (2 f''(0)), U∞-based (the measure)
+  std::vector<double> cf_edge_ratio;  // the same with the local edge velocity U_e for U∞
   std::array<std::vector<double>, 3> u, blasius;
   std::array<double, 3> station_x{};
   double edge_velocity = 0.0;  // largest U_e/U∞ of the stations
@@ -200,14 +205,30 @@ PlateMeasure measure(const MultiblockGrid& g, const FlatPlateSpec& ps, const Fre
   const auto& lay = blk.layout();
   const double mu = fs.gas.viscosity, nu = mu / fs.density, uinf = fs.velocity.norm();
   const Blasius& bl = blasius();
+  // Edge velocity U_e at column i: the displacement of the layer accelerates the outer
+  // flow slightly above U∞ (the far field is 25 δ99 away); Blasius' U is the local U_e.
+  // Taken as the largest u below η∞ = 12 (u/U_e − 1 < 1e-15 there in Blasius).
+  auto edge_velocity = [&](int i) {
+    const double x = blk.centre(i, 0, 0).x();
+    double ue = 0.0;
+    for (int j = 0; j < blk.nj(); ++j) {
+      if (blk.centre(i, j, 0).y() * std::sqrt(uinf / (nu * x)) > kEtaMax) break;
+      ue = std::max(ue, cell_q(q.block(0), lay.index(i, j, 0))[kU]);
+    }
+    return ue;
+  };
   // Skin friction from the wall-face gradient the solver uses (ghost u = −u_1):
   // τ_w = μ u_1 / y_1, y_1 the first cell centre's wall distance; C_f = τ_w/(½ρU∞²).
+  // Blasius with the edge velocity U_e: τ_w = f''(0) ρ U_e^{3/2} √(ν/x), so
+  // C_f √Re_x / (2 f''(0)) = (U_e/U∞)^{3/2} with U∞-based C_f and Re_x; the edge-based
+  // ratio divides that out (U_e/U∞ ≈ 1.007 here: a 1.1% offset that no grid removes).
   for (int i = ps.ni_upstream; i < blk.ni(); ++i) {
     const Vec3 c = blk.centre(i, 0, 0);
     if (c.x() < kCfFrom || c.x() > kCfTo) continue;
     const double u1 = cell_q(q.block(0), lay.index(i, 0, 0))[kU];
     const double cf = 2.0 * mu * u1 / c.y() / (fs.density * uinf * uinf);
     m.cf_ratio.push_back(cf * std::sqrt(uinf * c.x() / nu) / (2.0 * bl.fpp0));
+    m.cf_edge_ratio.push_back(m.cf_ratio.back() / std::pow(edge_velocity(i) / uinf, 1.5));
   }
   for (std::size_t s = 0; s < kStations.size(); ++s) {
     int best = ps.ni_upstream;
@@ -216,15 +237,7 @@ PlateMeasure measure(const MultiblockGrid& g, const FlatPlateSpec& ps, const Fre
           std::abs(blk.centre(best, 0, 0).x() - kStations[s]))
         best = i;
     const double x = blk.centre(best, 0, 0).x();
-    // Edge velocity U_e: the displacement of the layer accelerates the outer flow
-    // slightly above U∞ (the far field is 25 δ99 away); Blasius' U is the local U_e.
-    // Taken as the largest u below η∞ = 12 (u/U_e − 1 < 1e-15 there in Blasius).
-    double ue = 0.0;
-    for (int j = 0; j < blk.nj(); ++j) {
-      const Vec3 c = blk.centre(best, j, 0);
-      if (c.y() * std::sqrt(uinf / (nu * x)) > kEtaMax) break;
-      ue = std::max(ue, cell_q(q.block(0), lay.index(best, j, 0))[kU]);
-    }
+    const double ue = edge_velocity(best);
     for (int j = 0; j < blk.nj(); ++j) {
       const Vec3 c = blk.centre(best, j, 0);
       const double eta = c.y() * std::sqrt(ue / (nu * c.x()));
@@ -272,12 +285,12 @@ PlateResult solve_plate(const Level& lv) {
   });
   SteadyOptions o;
   o.cfl_start = 1.0;
-  o.cfl = 100.0;  // 20 or less stalls at a residual drop ~1e-2; 300 breaks the line solves on the coarse grid
+  o.cfl = 100.0;  // 300 breaks the line solves on the coarse grid
   o.cfl_ramp = 100;
-  // The AF-ADI residual falls fast to ~1e-2 of its start and then slowly (a disturbance
-  // creeping downstream in the slow near-wall cells), so the run has a fixed budget and
-  // the iteration error is measured instead: the run is continued by a quarter of its
-  // iterations and the change of C_f/Blasius and u/U_e is reported (iteration_change).
+  // Until the reference velocity had its free-stream floor (preconditioner.hpp) the
+  // residual fell to ~1e-2..1e-5 and then crept or grew; now it falls to round-off. The
+  // iteration error is measured as well: the run is continued by a quarter of its budget
+  // and the change of C_f/Blasius and u/U_e is reported (iteration_change).
   o.max_iterations = lv.iterations;
   o.residual_drop = 1e-10;
   o.label = "Blasius " + lv.name;
@@ -297,6 +310,7 @@ PlateResult solve_plate(const Level& lv) {
   out.seconds = sr.seconds + sr2.seconds;
   for (std::size_t i = 0; i < m2.cf_ratio.size(); ++i) {
     out.cf_error = std::max(out.cf_error, std::abs(m2.cf_ratio[i] - 1.0));
+    out.cf_edge_error = std::max(out.cf_edge_error, std::abs(m2.cf_edge_ratio[i] - 1.0));
     out.cf_mean_ratio += m2.cf_ratio[i] / static_cast<double>(m2.cf_ratio.size());
     out.iteration_change = std::max(out.iteration_change, std::abs(m2.cf_ratio[i] - m1.cf_ratio[i]));
   }
@@ -311,10 +325,11 @@ PlateResult solve_plate(const Level& lv) {
   }
   out.edge_velocity = m2.edge_velocity;
   std::printf(
-      "%s: %zu cells, %d it (drop %.1e, %.1f s): C_f max err %.4f (mean ratio %.4f), profile err %.4f %.4f "
+      "%s: %zu cells, %d it (drop %.1e, %.1f s): C_f max err %.4f (U_e-based %.4f, mean ratio %.4f), profile "
+      "err %.4f %.4f "
       "%.4f, U_e/U %.4f, iteration change %.1e\n",
-      lv.name.c_str(), out.cells, out.iterations, out.drop, out.seconds, out.cf_error, out.cf_mean_ratio,
-      out.profile_error[0], out.profile_error[1], out.profile_error[2], out.edge_velocity,
+      lv.name.c_str(), out.cells, out.iterations, out.drop, out.seconds, out.cf_error, out.cf_edge_error,
+      out.cf_mean_ratio, out.profile_error[0], out.profile_error[1], out.profile_error[2], out.edge_velocity,
       out.iteration_change);
   return out;
 }
@@ -331,33 +346,37 @@ std::string convergence_table(const std::vector<PlateResult>& r) {
   std::string t;
   t += "# Blasius flat plate: grid convergence\n\n";
   t += fmt::format(
-      "Laminar flat plate, M = {}, Re_L = {:.0e}, Weiss-Smith preconditioning on, Roe/MUSCL (van Albada), "
-      "AF-ADI. Reference: Blasius solution by shooting (f''(0) = {:.5f}) in "
+      "Laminar flat plate, M = {}, Re_L = {:.0e}, Weiss-Smith preconditioning on (reference velocity floor "
+      "U_r >= {} |u_inf|), Roe/MUSCL (van Albada, eps = (K h)^3, K = {}), AF-ADI, CFL 100. Reference: "
+      "Blasius solution by shooting (f''(0) = {:.5f}) in "
       "validation/fluid/test_blasius.cpp. "
-      "C_f error: max over {} <= x <= {} of |C_f sqrt(Re_x)/(2 f''(0)) - 1|. Profile error: max over "
+      "C_f error (U_inf): max over {} <= x <= {} of |C_f sqrt(Re_x)/(2 f''(0)) - 1| with U_inf-based C_f "
+      "and Re_x; C_f error (U_e): the same divided by (U_e/U_inf)^1.5, U_e the local edge velocity (Blasius' "
+      "U; the far field at 25 delta99 leaves U_e = 1.007 U_inf, an offset of 1.1% in the U_inf-based ratio "
+      "that no grid removes), whose orders are given. Profile error: max over "
       "0 < eta <= {} of |u/U_e - f'(eta)|, eta = y sqrt(U_e/(nu x)), at x = {}, {}, {} (U_e the edge "
       "velocity). "
       "Iteration change: largest change of C_f/Blasius or u/U_e over the last fifth of the pseudo-time "
       "iterations (the iteration error).\n\n",
-      kMach, kReynolds, blasius().fpp0, kCfFrom, kCfTo, kEtaProfileMax, kStations[0], kStations[1],
-      kStations[2]);
+      kMach, kReynolds, PreconditionerOptions{}.free_stream_fraction, MusclOptions{}.limiter_k,
+      blasius().fpp0, kCfFrom, kCfTo, kEtaProfileMax, kStations[0], kStations[1], kStations[2]);
   t += "Regenerate: `FSI_WRITE_TABLES=1 build/<dir>/tests/validation_blasius_convergence` (writes this "
        "file).\n\n";
-  t += "| grid | cells (i x j) | first cell | iterations | residual drop | iteration change | C_f error | "
-       "order | "
-       "profile error | order | mean C_f/Blasius | U_e/U |\n";
-  t += "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  t += "| grid | cells (i x j) | first cell | iterations | seconds | residual drop | iteration change | "
+       "C_f error (U_inf) | C_f error (U_e) | order | profile error | order | mean C_f/Blasius | U_e/U |\n";
+  t += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t l = 0; l < r.size(); ++l) {
     const Level& lv = levels()[l];
-    const std::string oc = l == 0 ? "" : fmt::format("{:.2f}", std::log2(r[l - 1].cf_error / r[l].cf_error));
+    const std::string oc =
+        l == 0 ? "" : fmt::format("{:.2f}", std::log2(r[l - 1].cf_edge_error / r[l].cf_edge_error));
     const std::string op =
         l == 0 ? "" : fmt::format("{:.2f}", std::log2(r[l - 1].profile_error_max / r[l].profile_error_max));
     t += fmt::format(
-        "| {} | {} ({} x {}) | {:.1e} | {} | {:.1e} | {:.1e} | {:.4f} | {} | {:.4f} | {} | {:.4f} | {:.4f} "
-        "|\n",
-        lv.name, r[l].cells, lv.ni_upstream + lv.ni_plate, lv.nj, lv.first_height, r[l].iterations, r[l].drop,
-        r[l].iteration_change, r[l].cf_error, oc, r[l].profile_error_max, op, r[l].cf_mean_ratio,
-        r[l].edge_velocity);
+        "| {} | {} ({} x {}) | {:.1e} | {} | {:.0f} | {:.1e} | {:.1e} | {:.4f} | {:.4f} | {} | {:.4f} | {} | "
+        "{:.4f} | {:.4f} |\n",
+        lv.name, r[l].cells, lv.ni_upstream + lv.ni_plate, lv.nj, lv.first_height, r[l].iterations,
+        r[l].seconds, r[l].drop, r[l].iteration_change, r[l].cf_error, r[l].cf_edge_error, oc,
+        r[l].profile_error_max, op, r[l].cf_mean_ratio, r[l].edge_velocity);
   }
   for (const auto& p : r)
     if (p.iteration_change > 1e-3)
@@ -404,14 +423,18 @@ TEST(Blasius, ShootingSolutionMatchesPublishedConstants) {
 }
 
 TEST(Blasius, FlatPlateMatchesBlasius) {
-  const std::size_t n = full_study() ? 3 : 2;
+  const std::size_t n = full_study() ? levels().size() : 2;
   std::vector<PlateResult> r;
   for (std::size_t l = 0; l < n; ++l) r.push_back(solve_plate(levels()[l]));
   // Iteration error: C_f/Blasius and u/U_e must move by less than 1e-3 over the last
   // fifth of the run, a tenth of the smallest bound below.
-  for (const auto& p : r)
+  for (const auto& p : r) {
     EXPECT_TRUE(fsi::testing::report_at_most("Blasius " + p.name, "iteration change of C_f and u/U_e",
                                              p.iteration_change, 1e-3));
+    // Converged: the residual fell 8 orders (round-off stops it near 1e-11 here), so the
+    // errors below are discretisation errors, not iteration errors.
+    EXPECT_TRUE(fsi::testing::report_at_most("Blasius " + p.name, "residual drop", p.drop, 1e-8));
+  }
   const std::string table = convergence_table(r);
   std::printf("%s\n", table.c_str());
   // Values on the medium grid (40 x 32 cells, first cell 2e-4 = 0.018 δ99 at mid-plate).
@@ -429,20 +452,23 @@ TEST(Blasius, FlatPlateMatchesBlasius) {
   // of at least 0.5 (error / 1.41 per halving). Design order 2, but this family is not
   // geometrically similar (doubling nj at half the first cell lowers the stretching
   // ratio, 1.38 -> 1.20 -> 1.10, so the outer cells shrink faster than 2x), the errors
-  // are maxima (L-inf) and the leading-edge singularity is felt downstream; measured
-  // coarse -> medium: 0.75 for both.
+  // are maxima (L-inf) and the leading-edge singularity is felt downstream. C_f with the
+  // local U_e (the U∞-based error tends to the 1.1% edge-velocity offset, not to 0);
+  // measured C_f 0.52, 0.90, 0.84 and u/U 0.74, 0.68, 0.98 over the three refinements.
   for (std::size_t l = 1; l < r.size(); ++l) {
     const std::string tag = fmt::format("Blasius {}->{}", r[l - 1].name, r[l].name);
-    EXPECT_TRUE(fsi::testing::report_at_least(tag, "observed order C_f",
-                                              std::log2(r[l - 1].cf_error / r[l].cf_error), 0.5));
+    EXPECT_TRUE(fsi::testing::report_at_least(tag, "observed order C_f (U_e)",
+                                              std::log2(r[l - 1].cf_edge_error / r[l].cf_edge_error), 0.5));
     EXPECT_TRUE(fsi::testing::report_at_least(
         tag, "observed order u/U", std::log2(r[l - 1].profile_error_max / r[l].profile_error_max), 0.5));
   }
   if (full_study()) {
-    EXPECT_TRUE(fsi::testing::report_at_most("Blasius C_f fine grid", "max rel. error 0.25<=x<=0.75",
-                                             r[2].cf_error, 0.02));
-    EXPECT_TRUE(fsi::testing::report_at_most("Blasius u/U fine grid", "max abs. error eta<=8",
-                                             r[2].profile_error_max, 0.01));
+    for (std::size_t l = 2; l < r.size(); ++l) {
+      EXPECT_TRUE(fsi::testing::report_at_most("Blasius C_f " + r[l].name + " grid",
+                                               "max rel. error 0.25<=x<=0.75", r[l].cf_error, 0.02));
+      EXPECT_TRUE(fsi::testing::report_at_most("Blasius u/U " + r[l].name + " grid", "max abs. error eta<=8",
+                                               r[l].profile_error_max, 0.01));
+    }
     if (std::getenv("FSI_WRITE_TABLES") != nullptr) {
       std::ofstream out(fsi::testing::source_path("validation/fluid/blasius_convergence.md"));
       out << table;
