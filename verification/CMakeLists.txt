@@ -26,3 +26,17 @@ add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(structure)
 add_subdirectory(fluid)
+
+# The quick shipped case files, run through `fsi run` into the build tree (label
+# `cases`): they must stay valid input for the current schema and run to the end
+# (exit code 0). Not accuracy evidence — the tests named in each case file are.
+# The slower cases (Heathcote sweeps, Sze nonlinear problems) run in the
+# validation tests that read the same files.
+foreach(case shell/rollup shell/cantilever_shear shell/scordelis_lo shell/pinched_cylinder
+             shell/hemisphere_linear shell/strip_modes shell/strip_modes_tension
+             shell/cantilever_step_load fluid/bump_low_mach)
+  string(REPLACE "/" "_" test_name "case_${case}")
+  add_test(NAME ${test_name}
+           COMMAND fsi run ${PROJECT_SOURCE_DIR}/cases/${case}.toml -o ${PROJECT_BINARY_DIR}/cases_out/${case})
+  set_tests_properties(${test_name} PROPERTIES LABELS "cases" TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=2")
+endforeach()
