@@ -19,6 +19,13 @@ struct PatchMesh {
   }
 };
 
+/// One scalene, non-right-angled triangle in general position (counter-clockwise):
+/// the single-element tests of the local elements use it so that no symmetry of
+/// the geometry hides an error.
+inline std::array<Eigen::Vector2d, 3> generic_triangle() {
+  return {Eigen::Vector2d(0.1, -0.2), Eigen::Vector2d(1.3, 0.15), Eigen::Vector2d(0.45, 0.9)};
+}
+
 /// MacNeal & Harder (1985) distorted patch: 0.24 × 0.12 rectangle, four interior
 /// nodes, its five quadrilaterals split into ten triangles.
 inline PatchMesh macneal_harder_patch() {

@@ -23,14 +23,12 @@
 
 namespace {
 using namespace fsi::structure;
+using fsi::testing::generic_triangle;
 using fsi::testing::report_at_least;
 using fsi::testing::report_at_most;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 constexpr double kPi = std::numbers::pi;
 
-std::array<Eigen::Vector2d, 3> generic_triangle() {
-  return {Eigen::Vector2d(0.1, -0.2), Eigen::Vector2d(1.3, 0.15), Eigen::Vector2d(0.45, 0.9)};
-}
 Eigen::Matrix3d isotropic_d(double e, double nu, double t) {
   return IsotropicSection(e, nu, t, 0.0).D();
 }

@@ -17,13 +17,10 @@
 
 namespace {
 using namespace fsi::structure;
+using fsi::testing::generic_triangle;
 using fsi::testing::report_at_least;
 using fsi::testing::report_at_most;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-std::array<Eigen::Vector2d, 3> generic_triangle() {
-  return {Eigen::Vector2d(0.1, -0.2), Eigen::Vector2d(1.3, 0.15), Eigen::Vector2d(0.45, 0.9)};
-}
 
 // A section with membrane-bending coupling, as an unsymmetric laminate would have.
 class CoupledSection final : public ShellSection {
