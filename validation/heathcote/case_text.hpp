@@ -7,6 +7,9 @@
 #include <sstream>
 #include <string>
 
+#include "core/case_schema.hpp"
+#include "structure/dynamic_case.hpp"
+
 namespace fsi::testing {
 
 inline std::string read_text(const std::string& path) {
@@ -41,6 +44,16 @@ inline void set_value(std::string& text, const std::string& section, const std::
 inline double get_value(const std::string& text, const std::string& section, const std::string& key) {
   const auto pos = find_value_line(text, section, key);
   return pos == std::string::npos ? 0.0 : std::stod(text.substr(pos + key.size() + 2));
+}
+
+/// The schema `fsi run` uses for a shell_dynamic case file.
+inline CaseSchema shell_dynamic_schema() {
+  CaseSchema s;
+  s.add(string_key("case.type", "kind", std::nullopt, {"shell_dynamic"})).required();
+  s.add(string_key("case.name", "name", "case"));
+  s.add(string_key("case.description", "text", ""));
+  structure::declare_dynamic_case(s);
+  return s;
 }
 
 }  // namespace fsi::testing

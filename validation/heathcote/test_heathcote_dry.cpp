@@ -23,11 +23,7 @@ using namespace fsi;
 namespace {
 // Each function is used by one of the two test programs built from this file.
 [[maybe_unused]] structure::DynamicCaseSummary run_case(const std::string& name) {
-  CaseSchema s;
-  s.add(string_key("case.type", "kind", std::nullopt, {"shell_dynamic"})).required();
-  s.add(string_key("case.name", "name", "case"));
-  s.add(string_key("case.description", "text", ""));
-  structure::declare_dynamic_case(s);
+  const CaseSchema s = fsi::testing::shell_dynamic_schema();
   const CaseFile c = CaseFile::load(fsi::testing::source_path("cases/heathcote/" + name + "_plate.toml"), s);
   const auto dir = std::filesystem::path(FSI_SOURCE_DIR) / "out" / "heathcote" / name;
   io::OutputDir out(dir);
@@ -37,11 +33,7 @@ namespace {
 }
 // Reduced default version: the case file with one kG and 2 periods of 20 steps.
 [[maybe_unused]] structure::DynamicCaseSummary run_reduced(const std::string& name) {
-  CaseSchema s;
-  s.add(string_key("case.type", "kind", std::nullopt, {"shell_dynamic"})).required();
-  s.add(string_key("case.name", "name", "case"));
-  s.add(string_key("case.description", "text", ""));
-  structure::declare_dynamic_case(s);
+  const CaseSchema s = fsi::testing::shell_dynamic_schema();
   const auto file = fsi::testing::source_path("cases/heathcote/" + name + "_plate.toml");
   std::string text = fsi::testing::read_text(file);
   fsi::testing::set_value(text, "motion", "kG_list", "[1.82]");

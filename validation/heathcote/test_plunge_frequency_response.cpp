@@ -60,15 +60,6 @@ namespace {
 
 constexpr double kSmallAmplitude = 1.0e-5;  // m: tip deflection ~1e-4 of the span, geometrically linear
 
-CaseSchema dynamic_schema() {
-  CaseSchema s;
-  s.add(string_key("case.type", "kind", std::nullopt, {"shell_dynamic"})).required();
-  s.add(string_key("case.name", "name", "case"));
-  s.add(string_key("case.description", "text", ""));
-  declare_dynamic_case(s);
-  return s;
-}
-
 struct Response {
   std::complex<double> tip;  // (z0 + Q_tip) / z0: amplitude ratio and phase (lag = −arg)
   double frequency_hz = 0.0;
@@ -133,7 +124,8 @@ CaseFile coarse_case(const std::string& plate, double kg, int steps_per_period, 
   set_value(text, "time", "steps_per_period", fmt::format("{}", steps_per_period));
   set_value(text, "time", "rayleigh_mass", fmt::format("{}", rayleigh_mass));
   set_value(text, "modal", "num_modes", "0");
-  return CaseFile::parse(text, file, dynamic_schema(), std::filesystem::path(file).parent_path());
+  return CaseFile::parse(text, file, fsi::testing::shell_dynamic_schema(),
+                         std::filesystem::path(file).parent_path());
 }
 
 }  // namespace
