@@ -7,10 +7,10 @@ function(fsi_add_benchmark name)
 endfunction()
 
 fsi_add_benchmark(bench_rotation SOURCES bench_rotation.cpp)
-include(${CMAKE_CURRENT_LIST_DIR}/structure.cmake OPTIONAL)
-include(${CMAKE_CURRENT_LIST_DIR}/model.cmake OPTIONAL)
-include(${CMAKE_CURRENT_LIST_DIR}/dynamics.cmake OPTIONAL)
-include(${CMAKE_CURRENT_LIST_DIR}/shelldyn.cmake OPTIONAL)
-if(TARGET fsi_fluid)
-  include(${CMAKE_CURRENT_LIST_DIR}/fluid.cmake OPTIONAL)
-endif()
+
+# structure floor
+fsi_add_benchmark(bench_cr_shell SOURCES bench_cr_shell.cpp LIBS fsi_structure)
+fsi_add_benchmark(bench_model SOURCES bench_model.cpp LIBS fsi_structure)
+fsi_add_benchmark(bench_shell_dynamics SOURCES bench_shell_dynamics.cpp LIBS fsi_structure fsi_io)
+# fluid floor: residual, ADI update, pseudo-time iteration
+fsi_add_benchmark(bench_fluid SOURCES bench_fluid.cpp LIBS fsi_fluid)

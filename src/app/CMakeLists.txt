@@ -9,8 +9,6 @@ add_executable(fsi
   mesh_command.cpp
 )
 target_link_libraries(fsi PRIVATE fsi_core fsi_io fsi_structure CLI11::CLI11 tomlplusplus::tomlplusplus fsi_options)
-if(TARGET fsi_fluid)
-  target_link_libraries(fsi PRIVATE fsi_fluid)
-endif()
+target_link_libraries(fsi PRIVATE fsi_fluid)
 target_compile_definitions(fsi PRIVATE FSI_BUILD_DIR="${PROJECT_BINARY_DIR}")
 set_target_properties(fsi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

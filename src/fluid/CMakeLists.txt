@@ -1,11 +1,30 @@
-# Fluid floor. Each group of units keeps its own explicit source list
-# (grid.cmake, physics.cmake, solver.cmake).
-set(FSI_FLUID_SOURCES)
-include(${CMAKE_CURRENT_LIST_DIR}/grid.cmake OPTIONAL)
-include(${CMAKE_CURRENT_LIST_DIR}/physics.cmake OPTIONAL)
-include(${CMAKE_CURRENT_LIST_DIR}/solver.cmake OPTIONAL)
-if(FSI_FLUID_SOURCES)
-  add_library(fsi_fluid STATIC ${FSI_FLUID_SOURCES})
-  target_include_directories(fsi_fluid PUBLIC ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(fsi_fluid PUBLIC fsi_core fsi_io PRIVATE fsi_options)
-endif()
+# Fluid floor: one explicit source list, grouped by concern.
+add_library(fsi_fluid STATIC
+  # structured multi-block grids, generators and grid I/O
+  structured_block.cpp
+  multiblock_grid.cpp
+  grid_generators.cpp
+  plot3d.cpp
+  vtk_structured.cpp
+  # flow physics kernels of the preconditioned Navier-Stokes equations
+  flow_conditions.cpp
+  gas.cpp
+  preconditioner.cpp
+  roe.cpp
+  reconstruction.cpp
+  viscous.cpp
+  # finite-volume residual and pseudo-time solvers
+  manufactured_solution.cpp
+  block_tridiagonal.cpp
+  flow_field.cpp
+  boundary_conditions.cpp
+  residual.cpp
+  local_time_step.cpp
+  adi.cpp
+  explicit_rk.cpp
+  steady_solver.cpp
+  # case driver
+  fluid_case.cpp
+)
+target_include_directories(fsi_fluid PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fsi_fluid PUBLIC fsi_core fsi_io PRIVATE fsi_options)

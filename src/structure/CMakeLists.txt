@@ -1,11 +1,31 @@
-# Structure floor. Source lists are explicit; each group of units keeps its own
-# list file (element.cmake, corotational.cmake, model.cmake, dynamics.cmake).
-set(FSI_STRUCTURE_SOURCES shell_section.cpp)
-include(${CMAKE_CURRENT_LIST_DIR}/element.cmake OPTIONAL)
-include(${CMAKE_CURRENT_LIST_DIR}/corotational.cmake OPTIONAL)
-include(${CMAKE_CURRENT_LIST_DIR}/model.cmake OPTIONAL)
-include(${CMAKE_CURRENT_LIST_DIR}/dynamics.cmake OPTIONAL)
-include(${CMAKE_CURRENT_LIST_DIR}/shelldyn.cmake OPTIONAL)
-add_library(fsi_structure STATIC ${FSI_STRUCTURE_SOURCES})
+# Structure floor: one explicit source list, grouped by concern.
+add_library(fsi_structure STATIC
+  # local flat-shell triangle OPT-DKT: OPT membrane + DKT plate
+  shell_section.cpp
+  triangle_geometry.cpp
+  opt_membrane.cpp
+  dkt_plate.cpp
+  opt_dkt.cpp
+  # co-rotational kinematics (seed eqs. 6-13): element frame and the CR wrapper
+  cr_frame.cpp
+  cr_shell.cpp
+  # model, assembly, sparse solvers, supports, loads, static solvers and case
+  sparse_assembler.cpp
+  sparse_solver.cpp
+  shell_model.cpp
+  boundary_conditions.cpp
+  loads.cpp
+  static_solver.cpp
+  arc_length.cpp
+  static_case.cpp
+  # dynamics: HHT-alpha, prescribed base motion, modal analysis, CR inertia
+  hht.cpp
+  base_motion.cpp
+  modal.cpp
+  cr_inertia.cpp
+  # the shell as a dynamic problem; shell_dynamic / shell_modal cases
+  shell_dynamics.cpp
+  dynamic_case.cpp
+)
 target_include_directories(fsi_structure PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fsi_structure PUBLIC fsi_core fsi_io suitesparse Spectra::Spectra PRIVATE fsi_options)

@@ -1,5 +1,51 @@
-if(TARGET fsi_fluid)
-  include(${CMAKE_CURRENT_LIST_DIR}/grid.cmake OPTIONAL)
-  include(${CMAKE_CURRENT_LIST_DIR}/physics.cmake OPTIONAL)
-  include(${CMAKE_CURRENT_LIST_DIR}/solver.cmake OPTIONAL)
-endif()
+# One test program per unit, mirroring src/fluid.
+
+# Tests of the structured grid units.
+fsi_add_test(test_structured_block SOURCES test_structured_block.cpp
+             LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_multiblock_grid SOURCES test_multiblock_grid.cpp
+             LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_grid_generators SOURCES test_grid_generators.cpp
+             LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_plot3d SOURCES test_plot3d.cpp
+             LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+
+# Tests of the flow physics kernels.
+fsi_add_test(test_gas SOURCES test_gas.cpp LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_preconditioner SOURCES test_preconditioner.cpp
+             LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_roe SOURCES test_roe.cpp LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_reconstruction SOURCES test_reconstruction.cpp
+             LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_viscous SOURCES test_viscous.cpp LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+
+# Tests of the steady preconditioned Navier-Stokes solver.
+fsi_add_test(test_block_tridiagonal SOURCES test_block_tridiagonal.cpp
+             LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_manufactured_solution SOURCES test_manufactured_solution.cpp
+             LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_residual SOURCES test_residual.cpp
+             LABELS verification TIMEOUT 60 LIBS fsi_fluid)
+# MMS order study, one program per Mach number; `long` variants run 8^3..64^3.
+foreach(_m IN ITEMS 05 005)
+  if(_m STREQUAL "05")
+    set(_mach 0.5)
+  else()
+    set(_mach 0.05)
+  endif()
+  # m05 also runs the study with van Albada's limiter (about 2 x 25 s on one core).
+  fsi_add_test(test_mms_m${_m} SOURCES test_mms.cpp
+               LABELS verification TIMEOUT 300 LIBS fsi_fluid)
+  target_compile_definitions(test_mms_m${_m} PRIVATE FSI_MMS_MACH=${_mach})
+  add_test(NAME test_mms_m${_m}_long COMMAND test_mms_m${_m} WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+  set_tests_properties(test_mms_m${_m}_long PROPERTIES LABELS "verification;long" TIMEOUT 3600
+                       ENVIRONMENT "OMP_NUM_THREADS=2;FSI_LONG_TESTS=1")
+endforeach()
+fsi_add_test(test_fluid_case SOURCES test_fluid_case.cpp
+             LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_low_mach SOURCES test_low_mach.cpp
+             LABELS verification TIMEOUT 120 LIBS fsi_fluid)
+fsi_add_test(test_steady_solver SOURCES test_steady_solver.cpp
+             LABELS verification TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_boundary_conditions SOURCES test_boundary_conditions.cpp
+             LABELS unit TIMEOUT 60 LIBS fsi_fluid)
