@@ -1,6 +1,7 @@
 add_library(fsi_io STATIC
   csv_writer.cpp
   output_dir.cpp
+  checkpoint.cpp
   gmsh_reader.cpp
   gmsh_writer.cpp
   surface_mesher.cpp
