@@ -40,3 +40,9 @@ foreach(case shell/rollup shell/cantilever_shear shell/scordelis_lo shell/pinche
            COMMAND fsi run ${PROJECT_SOURCE_DIR}/cases/${case}.toml -o ${PROJECT_BINARY_DIR}/cases_out/${case})
   set_tests_properties(${test_name} PROPERTIES LABELS "cases" TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=2")
 endforeach()
+
+# `--restart` on a case type without checkpoints is an input error (exit 2), not a
+# silent rerun from the start.
+add_test(NAME case_restart_without_checkpoints_is_refused
+         COMMAND sh -c "$<TARGET_FILE:fsi> run ${PROJECT_SOURCE_DIR}/cases/shell/rollup.toml --restart -o ${PROJECT_BINARY_DIR}/cases_out/restart_refused; test $? -eq 2")
+set_tests_properties(case_restart_without_checkpoints_is_refused PROPERTIES LABELS "cases" TIMEOUT 60)

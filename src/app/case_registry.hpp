@@ -20,6 +20,7 @@ struct CaseType {
   std::string name;         // value of `case.type`
   std::string description;  // one line for --help and describe
   std::function<void(CaseSchema&)> declare;
+  bool supports_restart = false;  // `fsi run --restart` continues from a checkpoint
   /// Runs the case. Must finish all input checks before writing into `out`.
   std::function<void(const CaseFile&, io::OutputDir& out, const RunOptions&)> run;
 };

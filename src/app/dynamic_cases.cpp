@@ -12,6 +12,7 @@ CaseType shell_dynamic_case_type() {
       "motion; "
       "kG sweeps, checkpoint/restart";
   t.declare = [](CaseSchema& s) { structure::declare_dynamic_case(s); };
+  t.supports_restart = true;
   t.run = [](const CaseFile& c, io::OutputDir& out, const RunOptions& o) {
     structure::run_dynamic_case(c, out, o.restart);
   };

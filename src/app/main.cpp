@@ -49,6 +49,15 @@ const app::CaseType& find_type(const fs::path& file) {
 int run_case(const fs::path& file, const fs::path& out_dir, const app::RunOptions& options) {
   if (!fs::exists(file)) throw InputError(fmt::format("{}: case file not found", file.string()));
   const app::CaseType& type = find_type(file);
+  if (options.restart && !type.supports_restart) {
+    std::string with;
+    for (const auto& t : app::case_types())
+      if (t.supports_restart) with += (with.empty() ? "" : ", ") + t.name;
+    throw InputError(fmt::format(
+        "{}: --restart: case type '{}' writes no checkpoints, so it cannot be restarted (restart is "
+        "available for: {}); run it without --restart",
+        file.string(), type.name, with.empty() ? "none" : with));
+  }
   const CaseSchema schema = app::schema_for(type);
   const CaseFile c = CaseFile::load(file, schema);
   fs::path out = out_dir;

@@ -52,6 +52,20 @@ std::uint64_t fnv1a64(std::span<const unsigned char> bytes, std::uint64_t h) {
   return h;
 }
 
+void Fingerprint::bytes(const void* data, std::size_t n) {
+  h_ = fnv1a64(std::span(static_cast<const unsigned char*>(data), n), h_);
+}
+void Fingerprint::real(double x) {
+  bytes(&x, sizeof x);
+}
+void Fingerprint::integer(std::int64_t x) {
+  bytes(&x, sizeof x);
+}
+void Fingerprint::text(std::string_view s) {
+  integer(static_cast<std::int64_t>(s.size()));
+  bytes(s.data(), s.size());
+}
+
 // ---------------------------------------------------------------- writer
 
 CheckpointWriter::CheckpointWriter(std::string case_type, std::uint64_t fingerprint)

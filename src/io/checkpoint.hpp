@@ -45,6 +45,20 @@ inline constexpr std::size_t kMaxCaseTypeLength = 64;
 /// FNV-1a, 64 bit (Fowler, Noll, Vo; offset basis 14695981039346656037, prime 1099511628211).
 std::uint64_t fnv1a64(std::span<const unsigned char> bytes, std::uint64_t h = 14695981039346656037ull);
 
+/// Incremental FNV-1a 64 of the quantities a restart depends on (a case fingerprint).
+/// Reals are hashed by their bit pattern, text with its length first.
+class Fingerprint {
+ public:
+  void bytes(const void* data, std::size_t n);
+  void real(double x);
+  void integer(std::int64_t x);
+  void text(std::string_view s);
+  std::uint64_t value() const { return h_; }
+
+ private:
+  std::uint64_t h_ = 14695981039346656037ull;
+};
+
 /// A checkpoint that cannot be used. kind() says why; what() is the full message
 /// (file name and what to do).
 class CheckpointError : public InputError {

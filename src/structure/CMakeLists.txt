@@ -25,6 +25,9 @@ add_library(fsi_structure STATIC
   cr_inertia.cpp
   # the shell as a dynamic problem; shell_dynamic / shell_modal cases
   shell_dynamics.cpp
+  shell_time_stepper.cpp
+  harmonic_fit.cpp
+  dynamic_checkpoint.cpp
   dynamic_case.cpp
 )
 target_include_directories(fsi_structure PUBLIC ${PROJECT_SOURCE_DIR}/src)

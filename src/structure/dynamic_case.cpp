@@ -3,11 +3,9 @@
 #include <fmt/format.h>
 
 #include <Eigen/Geometry>
-#include <Eigen/QR>
 
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -17,26 +15,27 @@
 
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "io/checkpoint.hpp"
 #include "io/csv_writer.hpp"
 #include "io/gmsh_reader.hpp"
 #include "io/surface_mesher.hpp"
 #include "io/vtk_writer.hpp"
 #include "structure/base_motion.hpp"
 #include "structure/boundary_conditions.hpp"
+#include "structure/dynamic_checkpoint.hpp"
+#include "structure/harmonic_fit.hpp"
 #include "structure/hht.hpp"
 #include "structure/loads.hpp"
 #include "structure/modal.hpp"
 #include "structure/shell_dynamics.hpp"
 #include "structure/shell_model.hpp"
+#include "structure/shell_time_stepper.hpp"
 #include "structure/static_case.hpp"
 #include "structure/static_solver.hpp"
 
 namespace fsi::structure {
 
 namespace {
-
-constexpr int kCheckpointVersion = 1;
-constexpr char kMagic[8] = {'F', 'S', 'I', 'C', 'K', 'P', 'T', '1'};
 
 void declare_model_keys(CaseSchema& s) {
   declare_mesh_keys(s);
@@ -134,146 +133,6 @@ InertiaOptions inertia_options(const CaseFile& c) {
       c.string("inertia.mass") == "lumped" ? MassDistribution::lumped : MassDistribution::consistent;
   o.model = c.string("inertia.model") == "linear" ? InertiaModel::linear : InertiaModel::corotational;
   return o;
-}
-
-// FNV-1a over raw bytes: the model/integrator fingerprint of a checkpoint.
-struct Hasher {
-  std::uint64_t h = 1469598103934665603ull;
-  void bytes(const void* p, std::size_t n) {
-    const auto* b = static_cast<const unsigned char*>(p);
-    for (std::size_t i = 0; i < n; ++i) {
-      h ^= b[i];
-      h *= 1099511628211ull;
-    }
-  }
-  void real(double x) { bytes(&x, sizeof x); }
-  void integer(long x) { bytes(&x, sizeof x); }
-  void text(const std::string& s) {
-    integer(static_cast<long>(s.size()));
-    bytes(s.data(), s.size());
-  }
-};
-
-struct Checkpoint {
-  long nodes = 0, dofs = 0;
-  std::uint64_t hash = 0;
-  long step = 0;
-  double time = 0;
-  VecX q, v, a;
-  long columns = 0;
-  std::vector<double> rows;  // history, row-major
-  std::vector<std::pair<double, std::string>> vtk;
-};
-
-template <typename T>
-void put(std::ofstream& o, const T& x) {
-  o.write(reinterpret_cast<const char*>(&x), sizeof x);
-}
-template <typename T>
-void get(std::ifstream& i, T& x) {
-  i.read(reinterpret_cast<char*>(&x), sizeof x);
-}
-void put_vec(std::ofstream& o, const VecX& v) {
-  const long n = v.size();
-  put(o, n);
-  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(n * sizeof(double)));
-}
-void get_vec(std::ifstream& i, VecX& v, long max_n) {
-  long n = 0;
-  get(i, n);
-  if (n < 0 || n > max_n) throw InputError("bad vector length");
-  v.resize(n);
-  i.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(double)));
-}
-
-void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c) {
-  const auto tmp = std::filesystem::path(file.string() + ".tmp");
-  {
-    std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
-    if (!o) throw Error(fmt::format("cannot write checkpoint '{}'", tmp.string()));
-    o.write(kMagic, sizeof kMagic);
-    put(o, kCheckpointVersion);
-    put(o, c.nodes);
-    put(o, c.dofs);
-    put(o, c.hash);
-    put(o, c.step);
-    put(o, c.time);
-    put_vec(o, c.q);
-    put_vec(o, c.v);
-    put_vec(o, c.a);
-    put(o, c.columns);
-    const long nr = static_cast<long>(c.rows.size());
-    put(o, nr);
-    o.write(reinterpret_cast<const char*>(c.rows.data()), static_cast<std::streamsize>(nr * sizeof(double)));
-    const long nv = static_cast<long>(c.vtk.size());
-    put(o, nv);
-    for (const auto& [t, f] : c.vtk) {
-      put(o, t);
-      const long len = static_cast<long>(f.size());
-      put(o, len);
-      o.write(f.data(), len);
-    }
-    if (!o) throw Error(fmt::format("cannot write checkpoint '{}'", tmp.string()));
-  }
-  std::filesystem::rename(tmp, file);
-}
-
-Checkpoint read_checkpoint(const std::filesystem::path& file, long nodes, long dofs, std::uint64_t hash) {
-  const std::string f = file.string();
-  if (!std::filesystem::exists(file))
-    throw InputError(
-        fmt::format("--restart: no checkpoint '{}' (run the case once with "
-                    "output.checkpoint_every > 0 into this output folder)",
-                    f));
-  std::ifstream i(file, std::ios::binary);
-  char magic[8];
-  i.read(magic, 8);
-  int version = 0;
-  get(i, version);
-  if (!i || std::memcmp(magic, kMagic, 8) != 0 || version != kCheckpointVersion)
-    throw InputError(fmt::format("--restart: '{}' is not a shell_dynamic checkpoint of format version {}", f,
-                                 kCheckpointVersion));
-  Checkpoint c;
-  get(i, c.nodes);
-  get(i, c.dofs);
-  get(i, c.hash);
-  if (c.nodes != nodes || c.dofs != dofs || c.hash != hash)
-    throw InputError(fmt::format(
-        "--restart: checkpoint '{}' belongs to another model or case (nodes {} vs {}, DOFs {} vs {}, case "
-        "hash "
-        "{:016x} vs {:016x}); mesh, material, supports, motion and integrator settings must be unchanged",
-        f, c.nodes, nodes, c.dofs, dofs, c.hash, hash));
-  try {
-    get(i, c.step);
-    get(i, c.time);
-    get_vec(i, c.q, 12 * nodes);
-    get_vec(i, c.v, dofs);
-    get_vec(i, c.a, dofs);
-    get(i, c.columns);
-    long nr = 0;
-    get(i, nr);
-    if (nr < 0 || nr > (1L << 34)) throw InputError("bad history size");
-    c.rows.resize(nr);
-    i.read(reinterpret_cast<char*>(c.rows.data()), static_cast<std::streamsize>(nr * sizeof(double)));
-    long nv = 0;
-    get(i, nv);
-    if (nv < 0 || nv > (1L << 30)) throw InputError("bad series size");
-    for (long k = 0; k < nv; ++k) {
-      double t = 0;
-      long len = 0;
-      get(i, t);
-      get(i, len);
-      if (len < 0 || len > 4096) throw InputError("bad file name");
-      std::string s(static_cast<std::size_t>(len), ' ');
-      i.read(s.data(), len);
-      c.vtk.emplace_back(t, s);
-    }
-  } catch (const InputError&) {
-    throw InputError(fmt::format("--restart: checkpoint '{}' is corrupt", f));
-  }
-  if (!i || c.q.size() != 12 * nodes || c.v.size() != dofs || c.a.size() != dofs)
-    throw InputError(fmt::format("--restart: checkpoint '{}' is truncated or corrupt", f));
-  return c;
 }
 
 void write_mode_files(const CaseFile& c, io::OutputDir& out, const std::string& name, ShellModel& model,
@@ -432,23 +291,6 @@ void declare_modal_case(CaseSchema& s) {
       .positive();
 }
 
-std::array<double, 3> first_harmonic(const std::vector<double>& t, const std::vector<double>& z,
-                                     double omega) {
-  const std::size_t n = t.size();
-  if (n < 3 || z.size() != n) throw NumericalError("first harmonic fit: fewer than 3 samples");
-  Eigen::MatrixXd a(n, 3);
-  Eigen::VectorXd b(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    a(i, 0) = 1.0;
-    a(i, 1) = std::cos(omega * t[i]);
-    a(i, 2) = std::sin(omega * t[i]);
-    b[i] = z[i];
-  }
-  const Eigen::Vector3d x = a.colPivHouseholderQr().solve(b);
-  // z = C + A cos + B sin = C + a sin(ωt + φ), a cos φ = B, a sin φ = A.
-  return {std::hypot(x[1], x[2]), std::atan2(x[1], x[2]), x[0]};
-}
-
 DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool restart) {
   const std::string name = c.string("case.name");
   const std::string where = c.file().string();
@@ -558,12 +400,13 @@ DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool 
            fmt::format("must be below the number of free DOFs ({})", model.num_equations()));
 
   auto fingerprint = [&](const RunPlan& p) {
-    Hasher h;
+    io::Fingerprint h;
     h.text("shell_dynamic/1");
     for (const auto& x : model.mesh().nodes) h.bytes(x.data(), 3 * sizeof(double));
     for (const auto& t : model.mesh().triangles) h.bytes(t.data(), 3 * sizeof(int));
     for (int i = 0; i < model.num_nodes(); ++i)
       for (int d = 0; d < 6; ++d) h.integer(model.equation(i, d));
+    h.text("q: displacement + rotation per node");  // configuration layout of ShellDynamics
     for (const char* k :
          {"material.E", "material.nu", "material.thickness", "material.density", "motion.amplitude",
           "motion.phase", "time.alpha", "time.rayleigh_mass", "time.rayleigh_stiffness", "time.tolerance"})
@@ -579,16 +422,27 @@ DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool 
       const VecX f = model.reduce(loads.reference_full());
       h.text("loads");
       h.bytes(f.data(), static_cast<std::size_t>(f.size()) * sizeof(double));
-      h.integer(static_cast<long>(so.load_history.type));
+      h.integer(static_cast<std::int64_t>(so.load_history.type));
       for (double x : {so.load_history.ramp_time, so.load_history.frequency, so.load_history.phase})
         h.real(x);
     }
-    return h.h;
+    return h.value();
   };
+  std::vector<std::string> columns{"step", "time", "iterations", "root_uz"};
+  for (const auto& pt : points)
+    for (const char* comp : {"ux", "uy", "uz"}) columns.push_back(pt.name + "_" + comp);
+  const std::size_t width = columns.size();
   const auto ck_file = out.dir() / (name + ".checkpoint");
-  std::optional<Checkpoint> resume;
-  if (restart)
-    resume = read_checkpoint(ck_file, model.num_nodes(), model.num_equations(), fingerprint(plans[0]));
+  std::optional<DynamicCheckpoint> resume;
+  if (restart) {
+    DynamicCheckpointLimits lim;
+    lim.config_size = ShellDynamics(model, plans[0].motion, so, case_loads).reference_configuration().size();
+    lim.unknowns = model.num_equations();
+    lim.last_step = plans[0].steps;
+    lim.dt = plans[0].dt;
+    lim.columns = static_cast<std::int64_t>(width);
+    resume = read_dynamic_checkpoint(ck_file, fingerprint(plans[0]), lim);
+  }
 
   // ---------------- run ----------------
   DynamicCaseSummary summary;
@@ -608,24 +462,25 @@ DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool 
   for (std::size_t run = 0; run < plans.size(); ++run) {
     const RunPlan& p = plans[run];
     const std::string tag = sweep ? fmt::format("{}_kG{}", name, run + 1) : name;
-    ShellDynamics problem(model, p.motion, so, case_loads);
-    HhtIntegrator hht(problem, ho);
-    std::vector<std::string> columns{"step", "time", "iterations", "root_uz"};
-    for (const auto& pt : points)
-      for (const char* comp : {"ux", "uy", "uz"}) columns.push_back(pt.name + "_" + comp);
+    ShellTimeStepper stepper(model, p.motion, so, ho, case_loads);
+    const ShellDynamics& problem = stepper.problem();
     io::CsvWriter history(out.file(tag + "_history.csv"), columns);
     io::PvdWriter pvd(out.file(tag + ".pvd"));
-    Checkpoint ck;
-    ck.nodes = model.num_nodes();
-    ck.dofs = model.num_equations();
-    ck.hash = fingerprint(p);
-    ck.columns = static_cast<long>(columns.size());
+    DynamicCheckpoint ck;
+    ck.columns = static_cast<std::int64_t>(width);
+    const std::uint64_t ck_fingerprint = fingerprint(p);
     // Fit samples (time, root z, point z).
     std::vector<double> ts, zroot;
     std::vector<std::vector<double>> zpt(points.size());
     const double fit_start = p.f > 0 ? p.steps * p.dt - c.real("response.periods") / p.f : 0.0;
 
     auto root_z = [&](double t) { return p.motion->point_position(Vec3::Zero(), t).z(); };
+    auto sample = [&](const double* row) {
+      if (p.f <= 0 || row[1] < fit_start - 1e-12 * p.dt) return;
+      ts.push_back(row[1]);
+      zroot.push_back(row[3]);
+      for (std::size_t k = 0; k < points.size(); ++k) zpt[k].push_back(row[4 + 3 * k + 2]);
+    };
     auto record = [&](long step, const DynamicState& s, int iterations) {
       const auto u = problem.absolute_displacements(s.q, s.time);
       std::vector<double> row{static_cast<double>(step), s.time, static_cast<double>(iterations),
@@ -637,6 +492,7 @@ DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool 
         row.insert(row.end(), {m.x(), m.y(), m.z()});
       }
       history.row(row);
+      sample(row.data());
       ck.rows.insert(ck.rows.end(), row.begin(), row.end());
     };
     auto write_vtk = [&](long step, const DynamicState& s) {
@@ -652,26 +508,15 @@ DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool 
       pvd.add(s.time, file);
       ck.vtk.emplace_back(s.time, file);
     };
-    auto sample = [&](const std::vector<double>& row) {
-      if (p.f <= 0 || row[1] < fit_start - 1e-12 * p.dt) return;
-      ts.push_back(row[1]);
-      zroot.push_back(row[3]);
-      for (std::size_t k = 0; k < points.size(); ++k) zpt[k].push_back(row[4 + 3 * k + 2]);
-    };
 
     long first = 1;
     if (resume && run == 0) {
-      hht.initialize(resume->time, resume->q, resume->v, resume->a);
-      first = resume->step + 1;
-      const std::size_t w = static_cast<std::size_t>(resume->columns);
-      if (w != columns.size())
-        throw InputError(
-            fmt::format("--restart: the checkpoint has {} history columns, the case {}", w, columns.size()));
-      for (std::size_t r0 = 0; r0 + w <= resume->rows.size(); r0 += w) {
-        std::vector<double> row(resume->rows.begin() + static_cast<long>(r0),
-                                resume->rows.begin() + static_cast<long>(r0 + w));
-        history.row(row);
-        sample(row);
+      stepper.restore(resume->time, resume->q, resume->v, resume->a);
+      first = static_cast<long>(resume->step) + 1;  // step ∈ [0, steps]: validated on reading
+      for (std::size_t r0 = 0; r0 + width <= resume->rows.size(); r0 += width) {
+        const auto row0 = resume->rows.begin() + static_cast<long>(r0);
+        history.row(std::vector<double>(row0, row0 + static_cast<long>(width)));
+        sample(resume->rows.data() + r0);
       }
       ck.rows = resume->rows;
       for (const auto& [t, f] : resume->vtk) {
@@ -680,28 +525,16 @@ DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool 
       }
       log::info("shell_dynamic '{}': restarting at step {} (t = {})", name, resume->step, resume->time);
     } else {
-      const VecX q0 = problem.reference_configuration();
-      VecX v0 = VecX::Zero(problem.num_unknowns());
-      if (so.frame == MotionFrame::absolute)
-        v0 = problem.rigid_velocity(p.motion->velocity(0.0), Vec3::Zero(), Vec3::Zero());
-      hht.initialize(0.0, q0, v0, problem.initial_acceleration(q0, v0, 0.0));
-      record(0, hht.committed(), 0);
-      sample(std::vector<double>(ck.rows.end() - static_cast<long>(columns.size()), ck.rows.end()));
-      write_vtk(0, hht.committed());
+      stepper.start(0.0);
+      record(0, stepper.committed(), 0);
+      write_vtk(0, stepper.committed());
     }
-    long last_vtk = first - 1;
     for (long step = first; step <= p.steps; ++step) {
-      const StepReport rep = hht.solve_step(p.dt);
-      hht.commit();
-      const DynamicState& s = hht.committed();
-      if (step % every == 0 || step == p.steps) {
-        record(step, s, rep.iterations);
-        sample(std::vector<double>(ck.rows.end() - static_cast<long>(columns.size()), ck.rows.end()));
-      }
-      if ((vtk_every > 0 && step % vtk_every == 0) || step == p.steps) {
-        write_vtk(step, s);
-        last_vtk = step;
-      }
+      const StepReport rep = stepper.advance(p.dt);
+      stepper.commit();
+      const DynamicState& s = stepper.committed();
+      if (step % every == 0 || step == p.steps) record(step, s, rep.iterations);
+      if ((vtk_every > 0 && step % vtk_every == 0) || step == p.steps) write_vtk(step, s);
       if (!sweep && ck_every > 0 && (step % ck_every == 0 || step == p.steps)) {
         ck.step = step;
         ck.time = s.time;
@@ -709,19 +542,17 @@ DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool 
         ck.v = s.v;
         ck.a = s.a;
         std::filesystem::create_directories(out.dir());
-        write_checkpoint(ck_file, ck);
+        write_dynamic_checkpoint(ck_file, ck_fingerprint, ck);
       }
     }
-    (void)last_vtk;
     summary.steps = static_cast<int>(p.steps);
-    summary.time = hht.committed().time;
+    summary.time = stepper.committed().time;
     if (p.f > 0 && !points.empty() && ts.size() >= 3) {
       const double w = 2 * std::numbers::pi * p.f;
       const auto root = first_harmonic(ts, zroot, w);
       const auto tip = first_harmonic(ts, zpt[0], w);
       const double ratio = tip[0] / root[0];
-      double lag = (root[1] - tip[1]) * 180.0 / std::numbers::pi;
-      lag = std::fmod(lag + 540.0, 360.0) - 180.0;  // [−180, 180)
+      const double lag = phase_lag_deg(root[1], tip[1]);
       summary.kg.push_back(p.kg);
       summary.amplitude_ratio.push_back(ratio);
       summary.phase_lag_deg.push_back(lag);

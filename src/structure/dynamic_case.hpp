@@ -25,9 +25,11 @@
 // committed HHT state, the history rows and the VTK series list are written
 // atomically to OUTDIR/<name>.checkpoint, directly (not staged, so an interrupted
 // run leaves it). `fsi run CASE --restart -o OUTDIR` continues from it; the result is
-// bitwise that of the uninterrupted run (same thread count). The file stores a
-// fingerprint (format version, node count, DOF count, hash of the model, motion and
-// integrator parameters — not t_end or output keys); a mismatch is an InputError.
+// bitwise that of the uninterrupted run (same thread count). The file
+// (dynamic_checkpoint.hpp on io/checkpoint.hpp) carries checksums and a fingerprint
+// (hash of the model, motion and integrator parameters — not t_end or output keys);
+// a truncated, corrupt, other-case or other-version file is an InputError saying
+// which, and so is a step outside the run's range.
 //
 // shell_modal: the first N modes about the undeformed state (frequencies CSV,
 // logged; mode shapes as VTK with a .pvd). With [[load]] tables (the shell_static
@@ -47,6 +49,7 @@
 #include "core/case_file.hpp"
 #include "core/case_schema.hpp"
 #include "io/output_dir.hpp"
+#include "structure/harmonic_fit.hpp"  // first_harmonic (was declared here)
 
 namespace fsi::structure {
 
@@ -66,10 +69,5 @@ struct DynamicCaseSummary {
 DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool restart);
 /// Runs a validated shell_modal case; returns the frequencies [Hz].
 std::vector<double> run_modal_case(const CaseFile& c, io::OutputDir& out);
-
-/// First-harmonic least-squares fit of samples z(t_i) at angular frequency ω:
-/// z ≈ c + a sin(ωt + φ). Returns {a, φ, c}. Throws NumericalError with fewer than 3 samples.
-std::array<double, 3> first_harmonic(const std::vector<double>& t, const std::vector<double>& z,
-                                     double omega);
 
 }  // namespace fsi::structure

@@ -268,6 +268,20 @@ void ShellDynamics::evaluate(const VecX& q, const VecX& v, const VecX& a, double
     }
   });
   out.static_residual = f_int - options_.load_history(t) * f_ext_;
+  if (!node_force_.empty()) {
+    // Absolute axes → support frame (moving frame): f_rel = R_p(t)ᵀ f_abs.
+    const Mat3 rt = options_.frame == MotionFrame::moving
+                        ? Mat3(rotation::exp_map(motion_->rotation(t)).transpose())
+                        : Mat3::Identity();
+    for (int i = 0; i < model_.num_nodes(); ++i) {
+      const Vec3 f = rt * node_force_[i];
+      const Vec3 m = node_moment_.empty() ? Vec3::Zero() : Vec3(rt * node_moment_[i]);
+      for (int c = 0; c < 3; ++c) {
+        if (const int eu = model_.equation(i, c); eu >= 0) out.static_residual[eu] -= f[c];
+        if (const int er = model_.equation(i, 3 + c); er >= 0) out.static_residual[er] -= m[c];
+      }
+    }
+  }
   out.inertia_force = std::move(f_in);
   if (tangents) {
     out.stiffness = k_asm_.matrix();
@@ -278,6 +292,36 @@ void ShellDynamics::evaluate(const VecX& q, const VecX& v, const VecX& a, double
       out.gyroscopic.resize(0, 0);
     out.inertia_stiffness.resize(0, 0);
   }
+}
+
+void ShellDynamics::set_external_force(const std::vector<Vec3>& forces, const std::vector<Vec3>& moments) {
+  const auto nn = static_cast<std::size_t>(model_.num_nodes());
+  if (forces.size() != nn || (!moments.empty() && moments.size() != nn))
+    throw InputError(fmt::format(
+        "shell dynamics: external nodal loads need one force (and, if any, one moment) per node: got {} "
+        "forces and {} moments for {} nodes",
+        forces.size(), moments.size(), nn));
+  for (std::size_t i = 0; i < nn; ++i)
+    if (!forces[i].allFinite() || (!moments.empty() && !moments[i].allFinite()))
+      throw InputError(fmt::format("shell dynamics: external nodal load at node {} is not finite", i + 1));
+  node_force_ = forces;
+  node_moment_ = moments;
+}
+
+std::vector<Vec3> ShellDynamics::absolute_velocities(const VecX& q, const VecX& v, double t) const {
+  std::vector<NodeKinematics> s;
+  unpack(q, &v, nullptr, t, s);
+  if (options_.frame == MotionFrame::absolute) {
+    std::vector<Vec3> out(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) out[i] = s[i].v;
+    return out;
+  }
+  // ẋ_abs = R_p ẋ + ω_p × R_p (x − pivot) + u̇_p, from x_abs = pivot + R_p (x − pivot) + u_p.
+  const Mat3 rp = rotation::exp_map(motion_->rotation(t));
+  const Vec3 w = motion_->angular_velocity(t), vp = motion_->velocity(t), pivot = motion_->pivot();
+  std::vector<Vec3> out(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) out[i] = rp * s[i].v + w.cross(rp * (s[i].x - pivot)) + vp;
+  return out;
 }
 
 VecX ShellDynamics::solve(const SparseMatrix& a, const VecX& b) {

@@ -90,6 +90,16 @@ class ShellDynamics final : public DynamicProblem {
   /// UMFPACK (SparseSolver), reusing the symbolic analysis while the pattern is unchanged.
   VecX solve(const SparseMatrix& a, const VecX& b) override;
 
+  /// Additional external nodal loads (e.g. the fluid's), per mesh node, in ABSOLUTE
+  /// (inertial) axes: forces and (may be empty) moments. They are dead loads, held
+  /// until the next call, added to λ(t) f_ext at every evaluation; in the moving frame
+  /// they are rotated into the support frame with R_p(t)ᵀ at the evaluation time.
+  /// Components on constrained DOFs are dropped (reactions). Throws InputError for a
+  /// size other than the node count or a non-finite entry.
+  void set_external_force(const std::vector<Vec3>& forces, const std::vector<Vec3>& moments = {});
+  /// Absolute nodal velocities ẋ_abs (constrained nodes included) at (q, v, t).
+  std::vector<Vec3> absolute_velocities(const VecX& q, const VecX& v, double t) const;
+
   /// Undeformed configuration (12 per node).
   VecX reference_configuration() const;
   /// Dynamic equilibrium M a0 = −(f_Km(q0, v0, 0, t0) + r(q0, t0)); DOFs with no
@@ -134,8 +144,9 @@ class ShellDynamics final : public DynamicProblem {
   std::shared_ptr<const BaseMotion> motion_;
   ShellDynamicsOptions options_;
   std::vector<CrInertiaTriangle> inertia_;
-  std::vector<Vec3> normal0_;  // initial element normals (drilling inertia)
-  VecX f_ext_;                 // dead loads on the free DOFs
+  std::vector<Vec3> normal0_;                   // initial element normals (drilling inertia)
+  VecX f_ext_;                                  // dead loads on the free DOFs
+  std::vector<Vec3> node_force_, node_moment_;  // set_external_force (absolute axes)
   SparseAssembler k_asm_, m_asm_, c_asm_;
   SparseSolver solver_;
   std::vector<NodeKinematics> scratch_;

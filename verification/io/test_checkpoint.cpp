@@ -93,6 +93,16 @@ TEST(Checkpoint, Fnv1aMatchesPublishedVectors) {
   EXPECT_EQ(fsi::io::fnv1a64(bytes_of("")), 0xcbf29ce484222325ull);
   EXPECT_EQ(fsi::io::fnv1a64(bytes_of("a")), 0xaf63dc4c8601ec8cull);
   EXPECT_EQ(fsi::io::fnv1a64(bytes_of("foobar")), 0x85944171f73967e8ull);
+  // The incremental fingerprint is the same hash over the concatenated bytes.
+  fsi::io::Fingerprint f;
+  f.bytes("foo", 3);
+  f.bytes("bar", 3);
+  EXPECT_EQ(f.value(), 0x85944171f73967e8ull);
+  fsi::io::Fingerprint g;
+  g.real(1.0);
+  fsi::io::Fingerprint h;
+  h.real(std::nextafter(1.0, 2.0));
+  EXPECT_NE(g.value(), h.value());
 }
 
 TEST(Checkpoint, RoundTripIsBitForBit) {

@@ -28,3 +28,8 @@ fsi_add_test(test_cr_inertia SOURCES test_cr_inertia.cpp LABELS verification TIM
 fsi_add_test(test_shell_dynamics SOURCES test_shell_dynamics.cpp LABELS verification TIMEOUT 120 LIBS fsi_structure fsi_io)
 fsi_add_test(test_shell_modal SOURCES test_shell_modal.cpp LABELS verification TIMEOUT 120 LIBS fsi_structure fsi_io)
 fsi_add_test(test_dynamic_case SOURCES test_dynamic_case.cpp LABELS verification TIMEOUT 120 LIBS fsi_structure fsi_io)
+
+# Shell time stepping units (the coupling's view), harmonic fit, dynamic checkpoint.
+fsi_add_test(test_shell_time_stepper SOURCES test_shell_time_stepper.cpp LABELS verification TIMEOUT 60 LIBS fsi_structure fsi_io)
+fsi_add_test(test_harmonic_fit SOURCES test_harmonic_fit.cpp LABELS unit TIMEOUT 60 LIBS fsi_structure)
+fsi_add_test(test_dynamic_checkpoint SOURCES test_dynamic_checkpoint.cpp LABELS unit TIMEOUT 60 LIBS fsi_structure fsi_io)
