@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -165,13 +166,13 @@ void write_mode_files(const CaseFile& c, io::OutputDir& out, const std::string& 
     }
     return (hi - lo).norm();
   }();
-  // The prestressed equilibrium: positions x and static displacement x − X.
+  // The prestressed equilibrium: static displacement u (the configuration's
+  // translational part) and positions X + u.
   std::vector<Vec3> x_eq, u_eq;
-  if (prestressed)
-    for (int i = 0; i < model.num_nodes(); ++i) {
-      x_eq.push_back(prestressed->segment<3>(static_cast<Eigen::Index>(i) * 12));
-      u_eq.push_back(x_eq.back() - model.mesh().nodes[i]);
-    }
+  if (prestressed) {
+    u_eq = problem.relative_displacements(*prestressed);
+    for (int i = 0; i < model.num_nodes(); ++i) x_eq.push_back(model.mesh().nodes[i] + u_eq[i]);
+  }
   freqs.clear();
   for (int j = 0; j < num_modes; ++j) {
     freqs.push_back(r.frequency_hz[j]);
@@ -222,11 +223,10 @@ void declare_dynamic_case(CaseSchema& s) {
   s.add(real_key("time.rayleigh_stiffness", "Rayleigh damping a1 in C = a0 M + a1 K", "s", 0.0))
       .non_negative();
   s.add(real_key("time.tolerance", "Newton: relative residual tolerance", "", 1e-10)).positive();
-  s.add(real_key(
-            "time.absolute_tolerance",
-            "Newton: absolute residual tolerance (default 100 ε E t L, above the round-off floor of the CR "
-            "internal force; L the mesh diagonal)",
-            "N", std::nullopt))
+  s.add(real_key("time.absolute_tolerance",
+                 "Newton: absolute residual tolerance (default 10 ε E t h √N, ~25 times the round-off floor "
+                 "of the residual norm; h the longest element edge, N the free DOFs)",
+                 "N", std::nullopt))
       .positive();
   s.add(integer_key("time.max_iterations", "Newton iterations per step", 30)).range(1, 10000);
   s.add(string_key("motion.type", "prescribed support motion", "none", {"plunge", "flap", "none"}));
@@ -337,16 +337,22 @@ DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool 
   ho.relative_tolerance = c.real("time.tolerance");
   ho.max_iterations = static_cast<int>(c.integer("time.max_iterations"));
   {
-    Vec3 lo = model.mesh().nodes[0], hi = lo;
-    for (const auto& x : model.mesh().nodes) {
-      lo = lo.cwiseMin(x);
-      hi = hi.cwiseMax(x);
-    }
-    // Round-off floor of the CR internal force ~ ε E t L (measured 0.3 ε E t L on a strip).
+    // Round-off floor of the residual norm: with displacements in the configuration
+    // and element-relative positions (shell_dynamics.hpp) each DOF carries ~ε E t h
+    // (h the element size), adding in quadrature over the N free DOFs: measured
+    // |r| ≈ 0.4 ε E t h √N on the Sze strip (3.8e-9 |f_ext|, test_shell_dynamics) and
+    // on the 936-triangle Heathcote plate (3.4e-9 N), wherever the mesh lies. The
+    // default sits a factor ~25 above it. (It was 100 ε E t L, L the mesh diagonal,
+    // when absolute positions put the floor at ~ε |x| E t per DOF.)
+    double h = 0.0;
+    for (const auto& tri : model.mesh().triangles)
+      for (int j = 0; j < 3; ++j)
+        h = std::max(h, (model.mesh().nodes[tri[(j + 1) % 3]] - model.mesh().nodes[tri[j]]).norm());
     ho.absolute_tolerance = c.has("time.absolute_tolerance")
                                 ? c.real("time.absolute_tolerance")
-                                : 100.0 * std::numeric_limits<double>::epsilon() * c.real("material.E") *
-                                      c.real("material.thickness") * (hi - lo).norm();
+                                : 10.0 * std::numeric_limits<double>::epsilon() * c.real("material.E") *
+                                      c.real("material.thickness") * h *
+                                      std::sqrt(static_cast<double>(model.num_equations()));
   }
   ShellDynamicsOptions so;
   so.inertia = inertia_options(c);
@@ -593,11 +599,7 @@ std::vector<double> run_modal_case(const CaseFile& c, io::OutputDir& out) {
   const StaticResult res = solve_newton(system, no);
   log::info("shell_modal '{}': prestress equilibrium λ = {:.6g} in {} steps, {} iterations", name,
             res.load_factor, res.steps.size(), res.total_iterations);
-  VecX q = problem.reference_configuration();
-  for (int i = 0; i < model.num_nodes(); ++i) {
-    q.segment<3>(static_cast<Eigen::Index>(i) * 12) = model.positions()[i];
-    Eigen::Map<Mat3>(q.data() + static_cast<Eigen::Index>(i) * 12 + 3) = model.rotations()[i];
-  }
+  const VecX q = problem.configuration_of_model();
   write_mode_files(c, out, name, model, problem, num_modes, f, &q);
   return f;
 }

@@ -23,7 +23,9 @@ Mat3 rotation_of(const VecX& q, int node) {
   return Eigen::Map<const Mat3>(q.data() + static_cast<Eigen::Index>(node) * kConfigPerNode + 3);
 }
 
-Vec3 position_of(const VecX& q, int node) {
+// The translational part of q is the displacement u = x − X (not the position):
+// differences of nearby displacements keep their precision far from the origin.
+Vec3 displacement_of(const VecX& q, int node) {
   return q.segment<3>(static_cast<Eigen::Index>(node) * kConfigPerNode);
 }
 
@@ -104,8 +106,17 @@ VecX ShellDynamics::reference_configuration() const {
   const int nn = model_.num_nodes();
   VecX q(static_cast<Eigen::Index>(nn) * kConfigPerNode);
   for (int i = 0; i < nn; ++i) {
-    q.segment<3>(i * kConfigPerNode) = model_.mesh().nodes[i];
+    q.segment<3>(i * kConfigPerNode).setZero();
     Eigen::Map<Mat3>(q.data() + i * kConfigPerNode + 3) = Mat3::Identity();
+  }
+  return q;
+}
+
+VecX ShellDynamics::configuration_of_model() const {
+  VecX q = reference_configuration();
+  for (int i = 0; i < model_.num_nodes(); ++i) {
+    q.segment<3>(static_cast<Eigen::Index>(i) * kConfigPerNode) = model_.displacement(i);
+    Eigen::Map<Mat3>(q.data() + static_cast<Eigen::Index>(i) * kConfigPerNode + 3) = model_.rotations()[i];
   }
   return q;
 }
@@ -173,7 +184,7 @@ void ShellDynamics::unpack(const VecX& q, const VecX* v, const VecX* a, double t
   const Vec3 ap = absolute ? motion_->acceleration(t) : Vec3::Zero();
   for (int i = 0; i < nn; ++i) {
     NodeKinematics& k = s[i];
-    k.x = position_of(q, i);
+    k.u = displacement_of(q, i);
     k.r = rotation_of(q, i);
     for (int c = 0; c < 3; ++c) {
       const int eu = model_.equation(i, c);
@@ -182,7 +193,7 @@ void ShellDynamics::unpack(const VecX& q, const VecX* v, const VecX* a, double t
         k.a[c] = a ? (*a)[eu] : 0.0;
       } else {
         // Constrained: at rest in the support frame; following the support in the absolute frame.
-        k.x[c] = model_.mesh().nodes[i][c] + up[c];
+        k.u[c] = up[c];
         k.v[c] = vp[c];
         k.a[c] = ap[c];
       }
@@ -190,6 +201,7 @@ void ShellDynamics::unpack(const VecX& q, const VecX* v, const VecX* a, double t
       k.w[c] = (er >= 0 && v) ? (*v)[er] : 0.0;
       k.alpha[c] = (er >= 0 && a) ? (*a)[er] : 0.0;
     }
+    k.x = model_.mesh().nodes[i] + k.u;
   }
 }
 
@@ -228,16 +240,20 @@ void ShellDynamics::evaluate(const VecX& q, const VecX& v, const VecX& a, double
   const auto& mesh = model_.mesh();
   k_asm_.for_each_element([&](int e) {
     const auto& tri = mesh.triangles[e];
+    // Positions relative to the element's first node, x_a − X_1 = (X_a − X_1) + u_a
+    // (as ShellModel::element_state): the element is invariant to a common
+    // translation, and the round-off stays ~ε h instead of ~ε |x| (issue 8 item 12).
     std::array<Vec3, 3> x;
     std::array<Mat3, 3> r;
     for (int j = 0; j < 3; ++j) {
-      x[j] = s[tri[j]].x;
+      x[j] = (mesh.nodes[tri[j]] - mesh.nodes[tri[0]]) + s[tri[j]].u;
       r[j] = s[tri[j]].r;
     }
     Vec18 fi;
     Mat18 ki;
     model_.element(e).force_and_tangent(x, r, fi, ki);
-    const ElementKinematics kin = element_kinematics(e, s);
+    ElementKinematics kin = element_kinematics(e, s);
+    kin.x = x;  // the inertia depends on positions through the element frame only
     Vec18 fk;
     Mat18 me, ce;
     inertia_[e].evaluate(kin, fk, me, ce);
@@ -378,16 +394,25 @@ void ShellDynamics::absolute_state(const VecX& q, double t, std::vector<Vec3>& x
 }
 
 std::vector<Vec3> ShellDynamics::absolute_displacements(const VecX& q, double t) const {
-  std::vector<Vec3> x;
-  std::vector<Mat3> r;
-  absolute_state(q, t, x, r);
-  for (int i = 0; i < model_.num_nodes(); ++i) x[i] -= model_.mesh().nodes[i];
-  return x;
+  std::vector<NodeKinematics> s;
+  unpack(q, nullptr, nullptr, t, s);
+  const int nn = model_.num_nodes();
+  std::vector<Vec3> u(nn);
+  if (options_.frame == MotionFrame::absolute) {
+    for (int i = 0; i < nn; ++i) u[i] = s[i].u;
+    return u;
+  }
+  // x_abs − X = R_p u + (R_p − I)(X − pivot) + u_p, without forming x_abs − X.
+  const Mat3 rp = rotation::exp_map(motion_->rotation(t));
+  const Mat3 rp_minus_i = rp - Mat3::Identity();
+  const Vec3 pivot = motion_->pivot(), up = motion_->displacement(t);
+  for (int i = 0; i < nn; ++i) u[i] = rp * s[i].u + rp_minus_i * (model_.mesh().nodes[i] - pivot) + up;
+  return u;
 }
 
 std::vector<Vec3> ShellDynamics::relative_displacements(const VecX& q) const {
   std::vector<Vec3> u(model_.num_nodes());
-  for (int i = 0; i < model_.num_nodes(); ++i) u[i] = position_of(q, i) - model_.mesh().nodes[i];
+  for (int i = 0; i < model_.num_nodes(); ++i) u[i] = displacement_of(q, i);
   return u;
 }
 

@@ -4,8 +4,11 @@
 // cr_inertia (seed §3.2, eqs. 14-21), assembled with the model's fixed sparse
 // pattern, and a prescribed rigid-body base motion (seed §3.3, eqs. 24-26).
 //
-// Configuration q (problem layout): 12 numbers per node, the position x_i (3)
-// and the rotation matrix R_i (9, column-major), for EVERY node of the mesh.
+// Configuration q (problem layout): 12 numbers per node, the displacement
+// u_i = x_i − X_i (3) and the rotation matrix R_i (9, column-major), for EVERY node
+// of the mesh. Displacements, not positions: the element forces are computed from
+// positions relative to each element (X_a − X_1) + u_a, so their round-off floor is
+// ~ε E t h, independent of where the mesh lies (absolute positions gave ε|x| E t).
 // Unknowns: the free DOFs of the model (6 per node minus the constrained ones;
 // translations and SPATIAL rotation increments, R ← exp(Δφ) R).
 //
@@ -100,8 +103,10 @@ class ShellDynamics final : public DynamicProblem {
   /// Absolute nodal velocities ẋ_abs (constrained nodes included) at (q, v, t).
   std::vector<Vec3> absolute_velocities(const VecX& q, const VecX& v, double t) const;
 
-  /// Undeformed configuration (12 per node).
+  /// Undeformed configuration (12 per node: u = 0, R = I).
   VecX reference_configuration() const;
+  /// Configuration of the model's current state (its displacements and rotations).
+  VecX configuration_of_model() const;
   /// Dynamic equilibrium M a0 = −(f_Km(q0, v0, 0, t0) + r(q0, t0)); DOFs with no
   /// inertia (the drilling rotations when drilling_inertia = 0; |M_ii| below
   /// 1e-10 max|M_jj|) get a0 = 0 there (their rows of M are zero to round-off).
@@ -134,7 +139,7 @@ class ShellDynamics final : public DynamicProblem {
 
  private:
   struct NodeKinematics {
-    Vec3 x, v, a, w, alpha;
+    Vec3 u, x, v, a, w, alpha;  // displacement, position X + u, ...
     Mat3 r;
   };
   void unpack(const VecX& q, const VecX* v, const VecX* a, double t, std::vector<NodeKinematics>& s) const;

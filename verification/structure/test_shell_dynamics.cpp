@@ -1,11 +1,13 @@
 // ShellDynamics (shell model + CR inertia + base motion as a DynamicProblem),
 // checked against answers it does not produce: rigid-body free flight
 // (invariance of the internal force, analytic kinetic energy, conservation of
-// momentum) and the equivalence of the moving-frame (seed eqs. 24-26) and
-// absolute-frame formulations of a plunging cantilever.
+// momentum), the equivalence of the moving-frame (seed eqs. 24-26) and
+// absolute-frame formulations of a plunging cantilever, and a residual round-off
+// floor that does not depend on where the mesh lies.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
@@ -16,6 +18,7 @@
 #include "structure/base_motion.hpp"
 #include "structure/boundary_conditions.hpp"
 #include "structure/hht.hpp"
+#include "structure/loads.hpp"
 #include "structure/shell_dynamics.hpp"
 #include "structure/shell_model.hpp"
 #include "support/report.hpp"
@@ -202,4 +205,64 @@ TEST(ShellDynamics, MovingFrameEqualsAbsoluteFrame) {
                                            "max rel. tip difference at dt/2", e2, 1e-2));
   EXPECT_TRUE(fsi::testing::report_at_least("moving vs absolute frame, plunge", "order of the difference",
                                             std::log2(e1 / e2), 1.7));
+}
+
+namespace {
+
+// The round-off floor of the static residual r = f_int − f_ext that the HHT Newton
+// iteration drives to zero, on the slender Sze strip (L = 10, b = 1, h = 0.1,
+// E = 1.2e6, ν = 0) under a small axial end load 0.02 P_cr: the membrane strain is
+// ~5e-7, so f_int is a small difference of O(element size) local coordinates. With
+// absolute positions in the configuration the floor was ~ε|x| E t per DOF and grew
+// with the distance of the mesh from the origin; with displacements and
+// element-relative positions it is ~ε h E t wherever the mesh lies (as the static
+// path, test_static_solver's Newton.ResidualFloorIsIndependentOfTheMeshPosition).
+double dynamic_residual_floor(double shift_x) {
+  io::PlateParams pp;
+  pp.lx = 10.0;
+  pp.ly = 1.0;
+  pp.nx = 16;
+  pp.ny = 2;
+  io::TriMesh mesh = io::make_plate(pp);
+  for (auto& x : mesh.nodes) x.x() += shift_x;
+  ShellModel m(std::move(mesh), std::make_shared<IsotropicSection>(1.2e6, 0.0, 0.1, 3.1314e-4));
+  BoundaryCondition bc;
+  bc.group = "xmin";
+  bc.type = BcType::clamped;
+  apply(bc, m);
+  m.finalize();
+  const double ei = 1.2e6 * 0.1 * 0.1 * 0.1 / 12.0,
+               p_cr = std::numbers::pi * std::numbers::pi * ei / (4.0 * 100.0);
+  LoadSet loads(m);
+  loads.add_line_load("xmax", Vec3(-0.02 * p_cr, 0.0, 0.0));
+  ShellDynamics problem(m, nullptr, {}, &loads);
+  const int n = problem.num_unknowns();
+  const VecX zero = VecX::Zero(n);
+  const double load = m.reduce(loads.reference_full()).norm();
+  VecX q = problem.reference_configuration();
+  DynamicEvaluation ev;
+  std::vector<double> rel;
+  for (int it = 0; it < 10; ++it) {  // plain Newton on r(q) = 0, past convergence: the floor
+    problem.evaluate(q, zero, zero, 0.0, true, ev);
+    rel.push_back(ev.static_residual.norm() / load);
+    q = problem.retract(q, problem.solve(ev.stiffness, -ev.static_residual));
+  }
+  // Iterations 3..9: Newton has converged after 2 (linear regime); the rest is noise.
+  return *std::max_element(rel.begin() + 3, rel.end());
+}
+
+}  // namespace
+
+TEST(ShellDynamics, ResidualFloorIsIndependentOfTheMeshPosition) {
+  const double at_origin = dynamic_residual_floor(0.0), far = dynamic_residual_floor(990.0);
+  // The static path measures 3.8e-9 and 3.4e-9 here (absolute coordinates: 2.1e-8 and
+  // 2.3e-6). 1e-8 is the static default tolerance; a factor 3 between the two allows
+  // for the random round-off pattern (absolute coordinates gave a factor ~100).
+  EXPECT_TRUE(
+      fsi::testing::report_at_most("dynamic residual floor: Sze strip, 0.02 P_cr axial, at the origin",
+                                   "max |r| / |f_ext| after convergence", at_origin, 1e-8));
+  EXPECT_TRUE(fsi::testing::report_at_most("dynamic residual floor: Sze strip, moved to x = 990",
+                                           "max |r| / |f_ext| after convergence", far, 1e-8));
+  EXPECT_TRUE(fsi::testing::report_at_most("dynamic residual floor: Sze strip",
+                                           "floor ratio moved / at origin", far / at_origin, 3.0));
 }

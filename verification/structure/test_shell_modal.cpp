@@ -216,10 +216,7 @@ double dense_omega2(double p) {
     LoadSet loads(model);
     loads.add_line_load("xmax", Vec3(p / kB, 0.0, 0.0));
     solve_prestress(model, loads);
-    for (int i = 0; i < model.num_nodes(); ++i) {
-      q.segment<3>(12 * i) = model.positions()[i];
-      Eigen::Map<Mat3>(q.data() + 12 * i + 3) = model.rotations()[i];
-    }
+    q = problem.configuration_of_model();
   }
   SparseMatrix k, m;
   problem.matrices(q, k, m);
