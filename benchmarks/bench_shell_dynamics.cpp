@@ -1,12 +1,19 @@
 // One HHT-α step of the Heathcote plate (13 × 36 × 2 = 936 CR OPT-DKT triangles
-// with consistent CR inertia, plunging support) and its scaling with 4× and 16×
-// the elements: per Newton iteration (evaluate with tangents + dynamic tangent
-// solve) and per step (predictor + Newton to convergence).
+// with consistent CR inertia, plunging support, kG = 1.82) and its scaling with 4×
+// and 16× the elements: per step (predictor + Newton to convergence, the default
+// shell_dynamic tolerances) and its parts per Newton iteration (evaluation with
+// tangents, and the dynamic-tangent solve). Counters: Newton iterations per step,
+// CPU ms and µs per element per Newton iteration, minor page faults per step.
+// Run with OMP_NUM_THREADS=1 for the single-thread figures of the README.
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
 
+#include "core/heap_tuning.hpp"
 #include "io/surface_mesher.hpp"
 #include "structure/base_motion.hpp"
 #include "structure/boundary_conditions.hpp"
@@ -26,8 +33,15 @@ struct Setup {
   double dt = 0;
 };
 
+long minor_faults() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_minflt;
+}
+
 // refine = 1, 2, 4: 936, 3744, 14976 triangles.
 Setup make(int refine) {
+  keep_freed_memory();  // as fsi's main() does
   io::PlateParams p;
   p.lx = 0.1;
   p.ly = 0.3;
@@ -45,7 +59,10 @@ Setup make(int refine) {
   auto motion = std::make_shared<PlungeMotion>(0.0175, 2 * std::numbers::pi * f, 0.0, Vec3::UnitZ());
   s.problem = std::make_unique<ShellDynamics>(*s.model, motion);
   HhtOptions o;
-  o.absolute_tolerance = 100 * 2.2e-16 * 69e9 * 0.001 * 0.32;
+  // The shell_dynamic default: 10 ε E t h √N (dynamic_case.cpp), h the longest edge.
+  const double h = std::hypot(p.lx / p.nx, p.ly / p.ny);
+  o.absolute_tolerance = 10 * std::numeric_limits<double>::epsilon() * 69e9 * 0.001 * h *
+                         std::sqrt(static_cast<double>(s.problem->num_unknowns()));
   s.hht = std::make_unique<HhtIntegrator>(*s.problem, o);
   const VecX q0 = s.problem->reference_configuration();
   const VecX v0 = VecX::Zero(s.problem->num_unknowns());
@@ -59,34 +76,54 @@ Setup make(int refine) {
   return s;
 }
 
-void BM_NewtonIteration(benchmark::State& state) {
+// The two parts of a Newton iteration, separately.
+void BM_Evaluate(benchmark::State& state) {
   Setup s = make(static_cast<int>(state.range(0)));
   const DynamicState& c = s.hht->committed();
   DynamicEvaluation ev;
-  const double h = s.dt, be = s.hht->beta();
-  for (auto _ : state) {
-    s.problem->evaluate(c.q, c.v, c.a, c.time + h, true, ev);
-    SparseMatrix t = (1.0 / (be * h * h)) * ev.mass + ev.stiffness;
-    benchmark::DoNotOptimize(s.problem->solve(t, ev.static_residual));
-  }
+  for (auto _ : state) s.problem->evaluate(c.q, c.v, c.a, c.time + s.dt, true, ev);
   state.counters["triangles"] = s.model->num_elements();
+  state.counters["us_per_element"] =
+      benchmark::Counter(static_cast<double>(s.model->num_elements()),
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_TangentSolve(benchmark::State& state) {
+  Setup s = make(static_cast<int>(state.range(0)));
+  const DynamicState& c = s.hht->committed();
+  DynamicEvaluation ev;
+  s.problem->evaluate(c.q, c.v, c.a, c.time + s.dt, true, ev);
+  const double h = s.dt, be = s.hht->beta();
+  const SparseMatrix t = SparseMatrix((1.0 / (be * h * h)) * ev.mass) + ev.stiffness;
+  for (auto _ : state) benchmark::DoNotOptimize(s.problem->solve(t, ev.static_residual));
   state.counters["dofs"] = s.problem->num_unknowns();
 }
 
 void BM_HhtStep(benchmark::State& state) {
   Setup s = make(static_cast<int>(state.range(0)));
-  int iterations = 0, steps = 0;
+  long iterations = 0, steps = 0;
+  const long faults0 = minor_faults();
   for (auto _ : state) {
     const StepReport r = s.hht->solve_step(s.dt);
     s.hht->undo();  // every repetition redoes the same step
     iterations += r.iterations;
     ++steps;
   }
+  const double per_step = steps ? double(iterations) / steps : 0.0;
   state.counters["triangles"] = s.model->num_elements();
-  state.counters["newton_iterations"] = steps ? double(iterations) / steps : 0.0;
+  state.counters["newton_iterations"] = per_step;
+  state.counters["page_faults_per_step"] = steps ? double(minor_faults() - faults0) / steps : 0.0;
+  // Per Newton iteration (one evaluation with tangents + one solve; a step also
+  // does one more evaluation, counted in): CPU time per step / iterations.
+  state.counters["ms_per_iteration"] = benchmark::Counter(
+      per_step * 1e-3, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["us_per_element_iteration"] =
+      benchmark::Counter(per_step * s.model->num_elements() * 1e-6,
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 }  // namespace
 
-BENCHMARK(BM_NewtonIteration)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Evaluate)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TangentSolve)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HhtStep)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);

@@ -18,6 +18,7 @@
 #include "app/mesh_command.hpp"
 #include "app/verify.hpp"
 #include "core/error.hpp"
+#include "core/heap_tuning.hpp"
 #include "core/log.hpp"
 
 namespace {
@@ -74,6 +75,7 @@ int run_case(const fs::path& file, const fs::path& out_dir, const app::RunOption
 }  // namespace
 
 int main(int argc, char** argv) {
+  fsi::keep_freed_memory();  // solvers reallocate the same large blocks per iteration (heap_tuning.hpp)
   CLI::App cli{"fsi: verification-first fluid-structure interaction of flexible flapping and plunging wings"};
   cli.require_subcommand(0, 1);
   cli.set_version_flag("--version", std::string("fsi ") + FSI_VERSION);

@@ -1,6 +1,7 @@
 add_library(fsi_core STATIC
   case_file.cpp
   case_schema.cpp
+  heap_tuning.cpp
   log.cpp
   progress.cpp
   rotation.cpp

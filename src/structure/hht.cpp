@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <Eigen/SparseLU>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -31,6 +32,31 @@ void check_matrix(const SparseMatrix& m, int n, const char* what) {
   if (m.rows() != n || m.cols() != n)
     throw NumericalError(fmt::format("HHT: the problem returned {} of size {}x{}, expected {}x{}", what,
                                      m.rows(), m.cols(), n, n));
+}
+
+bool same_pattern(const SparseMatrix& a, const SparseMatrix& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() && a.isCompressed() && b.isCompressed() &&
+         a.nonZeros() == b.nonZeros() &&
+         std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1, b.outerIndexPtr()) &&
+         std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr());
+}
+
+// Whether (A D) has the pattern P of A for every A with pattern P: each column c
+// that D maps into column j (D(c, j) stored) has the row set of column j in P. True
+// for a shell, whose D couples the rotation DOFs of one node (same rows).
+bool product_keeps_pattern(const SparseMatrix& p, const SparseMatrix& d) {
+  if (d.rows() != p.cols() || d.cols() != p.cols() || !d.isCompressed()) return false;
+  const int* outer = p.outerIndexPtr();
+  const int* inner = p.innerIndexPtr();
+  for (int j = 0; j < d.cols(); ++j)
+    for (int k = d.outerIndexPtr()[j]; k < d.outerIndexPtr()[j + 1]; ++k) {
+      const int c = d.innerIndexPtr()[k];
+      if (c == j) continue;
+      if (outer[c + 1] - outer[c] != outer[j + 1] - outer[j] ||
+          !std::equal(inner + outer[c], inner + outer[c + 1], inner + outer[j]))
+        return false;
+    }
+  return true;
 }
 
 }  // namespace
@@ -192,22 +218,56 @@ bool HhtIntegrator::advance(const DynamicState& from, double h, const VecX* q_gu
     // exact derivative of the residual of eq. 23 (quadratic Newton convergence).
     check_matrix(eval_.mass, n, "the mass matrix");
     check_matrix(eval_.stiffness, n, "the stiffness matrix");
-    SparseMatrix inertial = (1.0 / (be * h * h)) * eval_.mass;
-    if (present(eval_.gyroscopic)) {
-      check_matrix(eval_.gyroscopic, n, "the gyroscopic matrix");
-      inertial += ((split ? 1.0 + al : 1.0) * ga / (be * h)) * eval_.gyroscopic;
-    }
-    if (rayleigh) inertial += (ga * (1.0 + al) / (be * h)) * c_r;
-    SparseMatrix tangent = SparseMatrix(inertial * dmap) + (1.0 + al) * eval_.stiffness;
-    if (present(eval_.inertia_stiffness)) {
-      // Unweighted even when split: ∂(M a)/∂Δ and ∂g/∂Δ are not available
-      // separately; the O(α) mismatch only slows Newton slightly.
-      check_matrix(eval_.inertia_stiffness, n, "the inertia stiffness");
-      tangent += eval_.inertia_stiffness;
+    const double c_m = 1.0 / (be * h * h), c_g = (split ? 1.0 + al : 1.0) * ga / (be * h),
+                 c_r_w = ga * (1.0 + al) / (be * h), c_k = 1.0 + al;
+    const bool gyro = present(eval_.gyroscopic);
+    if (gyro) check_matrix(eval_.gyroscopic, n, "the gyroscopic matrix");
+    // Fixed pattern (a shell: K, M, C_k assembled into one pattern, D node-block
+    // diagonal): T is filled value by value into a kept matrix of that pattern: no
+    // sparse sums, products or allocations per iteration, and the solver sees the
+    // same pattern every time (its symbolic analysis is reused).
+    const bool fixed = !present(eval_.inertia_stiffness) && !rayleigh &&
+                       same_pattern(eval_.mass, eval_.stiffness) &&
+                       (!gyro || same_pattern(eval_.gyroscopic, eval_.stiffness)) &&
+                       product_keeps_pattern(eval_.stiffness, dmap);
+    if (fixed) {
+      if (!same_pattern(tangent_, eval_.stiffness)) tangent_ = eval_.stiffness;
+      const int* outer = eval_.stiffness.outerIndexPtr();
+      const double* mv = eval_.mass.valuePtr();
+      const double* gv = gyro ? eval_.gyroscopic.valuePtr() : nullptr;
+      const double* kv = eval_.stiffness.valuePtr();
+      double* tv = tangent_.valuePtr();
+      // T(:, j) = Σ_c [c_m M + c_g C_k](:, c) D(c, j) + (1 + α) K(:, j): the columns c
+      // share the row set of column j (product_keeps_pattern), so entry by entry.
+      for (int j = 0; j < n; ++j) {
+        const int b = outer[j], len = outer[j + 1] - b;
+        for (int r = 0; r < len; ++r) tv[b + r] = 0.0;
+        for (int k = dmap.outerIndexPtr()[j]; k < dmap.outerIndexPtr()[j + 1]; ++k) {
+          const int c = dmap.innerIndexPtr()[k];
+          const double dcj = dmap.valuePtr()[k];
+          const int bc = outer[c];
+          if (gyro)
+            for (int r = 0; r < len; ++r) tv[b + r] += (c_m * mv[bc + r] + c_g * gv[bc + r]) * dcj;
+          else
+            for (int r = 0; r < len; ++r) tv[b + r] += c_m * mv[bc + r] * dcj;
+        }
+        for (int r = 0; r < len; ++r) tv[b + r] += c_k * kv[b + r];
+      }
+    } else {
+      SparseMatrix inertial = c_m * eval_.mass;
+      if (gyro) inertial += c_g * eval_.gyroscopic;
+      if (rayleigh) inertial += c_r_w * c_r;
+      tangent_ = SparseMatrix(inertial * dmap) + c_k * eval_.stiffness;
+      if (present(eval_.inertia_stiffness)) {
+        // Unweighted even when split: ∂(M a)/∂Δ and ∂g/∂Δ are not available
+        // separately; the O(α) mismatch only slows Newton slightly.
+        check_matrix(eval_.inertia_stiffness, n, "the inertia stiffness");
+        tangent_ += eval_.inertia_stiffness;
+      }
     }
     VecX delta;
     try {
-      delta = problem_.solve(tangent, -res);
+      delta = problem_.solve(tangent_, -res);
     } catch (const NumericalError& e) {
       log::debug("HHT: {} (t = {})", e.what(), t1);
       return false;

@@ -175,6 +175,7 @@ class HhtIntegrator {
   double trial_h_ = 0.0;
   DynamicState committed_, trial_;
   DynamicEvaluation eval_;
+  SparseMatrix tangent_;  // dynamic tangent, kept: refilled in place when the pattern is fixed
 };
 
 }  // namespace fsi::structure

@@ -1,3 +1,4 @@
 fsi_add_test(test_rotation SOURCES test_rotation.cpp LABELS unit TIMEOUT 60)
 fsi_add_test(test_case_file SOURCES test_case_file.cpp LABELS unit TIMEOUT 60)
 fsi_add_test(test_parallel_errors SOURCES test_parallel_errors.cpp LABELS unit TIMEOUT 60)
+fsi_add_test(test_heap_tuning SOURCES test_heap_tuning.cpp LABELS unit TIMEOUT 60)

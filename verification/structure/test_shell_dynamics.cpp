@@ -266,3 +266,66 @@ TEST(ShellDynamics, ResidualFloorIsIndependentOfTheMeshPosition) {
   EXPECT_TRUE(fsi::testing::report_at_most("dynamic residual floor: Sze strip",
                                            "floor ratio moved / at origin", far / at_origin, 3.0));
 }
+
+namespace {
+
+// The shell with an explicit (zero) inertia stiffness: HhtIntegrator then builds the
+// dynamic tangent with Eigen's sparse sums and product instead of filling the fixed
+// pattern in place; both must give the same steps.
+class GenericTangentShell final : public DynamicProblem {
+ public:
+  explicit GenericTangentShell(ShellDynamics& p) : p_(p) {}
+  int num_unknowns() const override { return p_.num_unknowns(); }
+  VecX retract(const VecX& q, const VecX& d) const override { return p_.retract(q, d); }
+  VecX difference(const VecX& a, const VecX& b, SparseMatrix* j) const override {
+    return p_.difference(a, b, j);
+  }
+  void evaluate(const VecX& q, const VecX& v, const VecX& a, double t, bool tangents,
+                DynamicEvaluation& out) override {
+    p_.evaluate(q, v, a, t, tangents, out);
+    if (tangents) out.inertia_stiffness = SparseMatrix(p_.num_unknowns(), p_.num_unknowns());
+  }
+  VecX solve(const SparseMatrix& a, const VecX& b) override { return p_.solve(a, b); }
+
+ private:
+  ShellDynamics& p_;
+};
+
+}  // namespace
+
+TEST(ShellDynamics, FixedPatternTangentEqualsSparseAlgebra) {
+  ShellModel model = plate_model(0.3, 0.1, 6, 2, 7e10, 0.3, 0.001, 2700.0);
+  BoundaryCondition bc;
+  bc.group = "xmin";
+  bc.type = BcType::clamped;
+  apply(bc, model);
+  model.finalize();
+  auto motion = std::make_shared<PlungeMotion>(0.01, 2.0 * std::numbers::pi * 20.0, 0.0, Vec3::UnitZ());
+  std::vector<VecX> q[2];
+  for (int generic = 0; generic < 2; ++generic) {
+    ShellDynamics shell(model, motion);
+    GenericTangentShell wrapped(shell);
+    DynamicProblem& problem = generic ? static_cast<DynamicProblem&>(wrapped) : shell;
+    HhtOptions ho;
+    ho.alpha = -0.1;
+    ho.absolute_tolerance = 100 * 2.2e-16 * 7e10 * 0.001 * 0.3;  // above the round-off floor
+    HhtIntegrator hht(problem, ho);
+    const VecX q0 = shell.reference_configuration(), v0 = VecX::Zero(shell.num_unknowns());
+    hht.initialize(0.0, q0, v0, shell.initial_acceleration(q0, v0, 0.0));
+    for (int k = 0; k < 20; ++k) {
+      hht.solve_step(1e-3);
+      hht.commit();
+      q[generic].push_back(hht.committed().q);
+    }
+  }
+  double worst = 0, scale = 0;
+  for (std::size_t k = 0; k < q[0].size(); ++k) {
+    worst = std::max(worst, (q[0][k] - q[1][k]).lpNorm<Eigen::Infinity>());
+    scale = std::max(scale, q[0][k].head(3 * model.num_nodes()).lpNorm<Eigen::Infinity>());
+  }
+  // The same tangent up to the summation order of (c_m M + c_g C) D: round-off in
+  // the Newton corrections, ~1e-12 of the motion after Newton's tolerance.
+  EXPECT_GT(scale, 1e-4);
+  EXPECT_TRUE(fsi::testing::report_at_most("HHT fixed-pattern tangent vs sparse algebra",
+                                           "max |Δq| / max |q|", worst / scale, 1e-9));
+}
