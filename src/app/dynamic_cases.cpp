@@ -8,7 +8,7 @@ CaseType shell_dynamic_case_type() {
   CaseType t;
   t.name = "shell_dynamic";
   t.description =
-      "nonlinear shell dynamics (CR OPT-DKT, CR inertia, HHT-alpha) under prescribed plunge/flap support "
+      "nonlinear shell dynamics (CR OPT-DKT, CR inertia, HHT-alpha) under prescribed plunge support "
       "motion; "
       "kG sweeps, checkpoint/restart";
   t.declare = [](CaseSchema& s) { structure::declare_dynamic_case(s); };

@@ -229,7 +229,9 @@ void declare_dynamic_case(CaseSchema& s) {
                  "N", std::nullopt))
       .positive();
   s.add(integer_key("time.max_iterations", "Newton iterations per step", 30)).range(1, 10000);
-  s.add(string_key("motion.type", "prescribed support motion", "none", {"plunge", "flap", "none"}));
+  s.add(string_key("motion.type",
+                   "prescribed support motion (\"flap\" is refused until its moving-frame load is complete)",
+                   "none", {"plunge", "flap", "none"}));
   s.add(real_key("motion.amplitude", "z0 (plunge) or θ0 (flap)", "m or rad", 0.0));
   s.add(real_key("motion.frequency", "f; give it or motion.kG", "Hz", std::nullopt)).positive();
   s.add(real_key("motion.kG", "reduced frequency kG = π f c / U (with motion.U, motion.chord)", "",
@@ -323,6 +325,11 @@ DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool 
       f_single = c.real("motion.frequency");
     }
   }
+  if (mtype == "flap")
+    c.fail("motion.type",
+           "\"flap\" is not available yet: its moving-frame load (seed eqs. 25-26) omits the centripetal "
+           "and Coriolis terms of the rotating support, so its results would be wrong for finite flap "
+           "angles; use \"plunge\" or \"none\"");
   if (kgs.empty()) kgs = {0.0};  // one run at f_single (0: no motion)
   auto freq_of = [&](double kg) {
     return kg > 0.0 ? kg * c.real("motion.U") / (std::numbers::pi * c.real("motion.chord")) : f_single;

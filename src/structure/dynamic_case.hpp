@@ -2,7 +2,7 @@
 // The `shell_dynamic` and `shell_modal` case types.
 //
 // shell_dynamic: HHT-α integration (hht.hpp) of the nonlinear shell
-// (shell_dynamics.hpp) under a prescribed support motion [motion] (plunge, flap
+// (shell_dynamics.hpp) under a prescribed support motion [motion] (plunge, flap: refused for now,
 // or none; frequency in Hz, or a reduced frequency kG = π f c / U with U and the
 // chord), with tip/named-point histories (CSV), a VTK series (.pvd) and a
 // checkpoint every N steps. `motion.kG_list` turns the case into a sweep: one run

@@ -113,11 +113,16 @@ struct HhtOptions {
   int max_step_cuts = 5;
   /// true (default): the acceleration-free part g = f_Km − M a of the inertial force
   /// (gyroscopic forces, the moving-frame load −M a_m) is weighted like the other
-  /// forces, M a_{n+1} + (1 + α)(g + r + f_d)_{n+1} − α(g + r + f_d)_n = 0, which keeps
-  /// HHT second-order accurate. false: seed eq. 23 literally, f_Km at t_{n+1}
-  /// unweighted — then a problem with velocity-dependent inertia (a spinning body)
-  /// is only FIRST-order accurate for α ≠ 0 (Newmark with γ = ½ − α); the tumbling
-  /// rigid-body test demonstrates both.
+  /// forces, M a_{n+1} + (1 + α)(g + r + f_d)_{n+1} − α(g + r + f_d)_n = 0. This keeps
+  /// HHT second-order accurate when the mass M is CONSTANT (a prescribed frame load:
+  /// test_hht MovingFrameLoadKeepsSecondOrderWhenWeighted). When the inertia depends
+  /// on the configuration (a rotating inertia tensor J(R), the CR shell's rotary
+  /// inertia), M_{n+1} a_{n+1} against α-weighted forces is an O(α h) inconsistency:
+  /// with α ≠ 0 the scheme is then only FIRST-order accurate with either setting
+  /// (test_hht SecondOrderForTumblingRigidBody measures order 1 for α = −0.1;
+  /// weighting lowers the error constant ~3×); α = 0 is second order.
+  /// false: seed eq. 23 literally, f_Km at t_{n+1} unweighted — first order for α ≠ 0
+  /// even with a constant mass and velocity-dependent inertia (a spinning body).
   bool weight_inertia_remainder = true;
 };
 

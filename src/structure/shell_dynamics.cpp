@@ -71,11 +71,11 @@ ShellDynamics::ShellDynamics(ShellModel& model, std::shared_ptr<const BaseMotion
   if (!(options_.drilling_inertia >= 0.0) || !std::isfinite(options_.drilling_inertia))
     throw InputError(fmt::format("shell dynamics: drilling_inertia = {} is not allowed; it must be >= 0",
                                  options_.drilling_inertia));
-  if (options_.frame == MotionFrame::absolute && motion_->type() == "flap")
+  if (motion_->type() == "flap")
     throw InputError(
-        "shell dynamics: the absolute frame supports motion types \"plunge\" and \"none\" only; use the "
-        "moving "
-        "frame for \"flap\"");
+        "shell dynamics: motion type \"flap\" is not available yet: its moving-frame load (seed eqs. "
+        "25-26) omits the centripetal and Coriolis terms of the rotating support frame, and the absolute "
+        "frame cannot prescribe a rotation to check it against; use \"plunge\" or \"none\"");
   validate(options_.load_history, "shell dynamics: load history");
   f_ext_ = VecX::Zero(model_.num_equations());
   if (loads) {

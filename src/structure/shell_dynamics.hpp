@@ -81,7 +81,8 @@ class ShellDynamics final : public DynamicProblem {
  public:
   /// `model` must be finalized and outlive this object; `motion` may be null
   /// (no motion). Throws InputError for follower loads, nonzero prescribed DOFs,
-  /// a negative drilling_inertia, or a flap motion in the absolute frame.
+  /// a negative drilling_inertia, or a flap motion (refused in both frames until its
+  /// moving-frame load carries the exact rotating-frame terms).
   ShellDynamics(ShellModel& model, std::shared_ptr<const BaseMotion> motion,
                 const ShellDynamicsOptions& options = {}, const LoadSet* loads = nullptr);
 

@@ -115,6 +115,17 @@ TEST(DynamicCase, BadInputIsRejectedBeforeOutput) {
   EXPECT_FALSE(fs::exists(dir / "strip_history.csv"));
   // --restart without a checkpoint.
   EXPECT_THROW(run(text("0.1"), dir, true), InputError);
+  // flap is refused (issue 8 item 10: its moving-frame load is incomplete), naming the key.
+  std::string flap = text("0.1");
+  flap.replace(flap.find("type = \"plunge\""), 15, "type = \"flap\"");
+  try {
+    run(flap, dir, false);
+    ADD_FAILURE() << "flap accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("motion.type"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("Coriolis"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir / "strip_history.csv"));
 }
 
 // Run to t = 0.2 s in one go, and to 0.1 s then --restart to 0.2 s: the history and
