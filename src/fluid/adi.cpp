@@ -35,7 +35,8 @@ AdiSolver::AdiSolver(const Residual& residual, const BoundaryConditions& bcs)
   }
 }
 
-void AdiSolver::step(FlowField& q, const FlowField& r, const std::vector<Field>& dt) {
+void AdiSolver::step(FlowField& q, const FlowField& r, const std::vector<Field>& dt,
+                     double time_coefficient) {
   const auto& grid = residual_.grid();
   const auto& gas = residual_.gas();
   const auto& ropt = residual_.options().roe;
@@ -49,15 +50,19 @@ void AdiSolver::step(FlowField& q, const FlowField& r, const std::vector<Field>&
     Field& xb = x_[static_cast<std::size_t>(b)];
     double* db = d_[static_cast<std::size_t>(b)].data();
     const auto n = lay.counts();
-    // D = VΓ/Δτ (seed eq. 1: preconditioned pseudo-time term), X = −R.
+    // D = VΓ/Δτ (seed eq. 1: preconditioned pseudo-time term) + a₂V/Δt ∂W/∂Q (dual
+    // time: the derivative of the physical-time term a₂V^{n+1}W/Δt of R*), X = −R.
 #pragma omp parallel for collapse(2) schedule(static) if (parallel_worthwhile(lay))
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)
         for (int i = 0; i < n[0]; ++i) {
           const std::ptrdiff_t c = lay.index(i, j, k);
           const double v = blk.volumes()[static_cast<std::size_t>(c)];
-          Eigen::Map<Mat5>(db + 25 * c) = (v / dt[static_cast<std::size_t>(b)].cell(c)[0]) *
-                                          preconditioning_matrix(cell_q(qb, c), ur.cell(c)[0], gas);
+          auto dc = Eigen::Map<Mat5>(db + 25 * c);
+          dc = (v / dt[static_cast<std::size_t>(b)].cell(c)[0]) *
+               preconditioning_matrix(cell_q(qb, c), ur.cell(c)[0], gas);
+          if (time_coefficient > 0.0)
+            dc += (time_coefficient * v) * conservative_jacobian(cell_q(qb, c), gas);
           cell_q(xb, c) = -cell_q(r.block(b), c);
         }
     for (int d = 0; d < 3; ++d) {
@@ -97,7 +102,8 @@ void AdiSolver::step(FlowField& q, const FlowField& r, const std::vector<Field>&
                   continue;
                 }
                 const double urf = residual_.face_reference_velocity(b, c - s, c);
-                J = roe_flux_jacobians(cell_q(qb, c - s), cell_q(qb, c), area, urf, gas, ropt);
+                J = roe_flux_jacobians(cell_q(qb, c - s), cell_q(qb, c), area, urf, gas, ropt,
+                                       residual_.face_speed(b, d, c));
                 if (visc) {
                   const double vf = 0.5 * (blk.volumes()[static_cast<std::size_t>(c - s)] +
                                            blk.volumes()[static_cast<std::size_t>(c)]);
@@ -125,7 +131,8 @@ void AdiSolver::step(FlowField& q, const FlowField& r, const std::vector<Field>&
               if (const int p = pmin[pidx]; p >= 0) {
                 const Vec3& a = sv[static_cast<std::size_t>(c0)];
                 if (a.squaredNorm() > 0.0)
-                  diag[0] += lower[0] * bcs_.ghost_jacobian(p, cell_q(qb, c0), -a.normalized());
+                  diag[0] += lower[0] * bcs_.ghost_jacobian(p, cell_q(qb, c0), -a.normalized(),
+                                                            -residual_.face_speed(b, d, c0));
               }
               if (const int p = pmax[pidx]; p >= 0) {
                 const std::ptrdiff_t cl = c0 + (nl - 1) * s;
@@ -133,7 +140,8 @@ void AdiSolver::step(FlowField& q, const FlowField& r, const std::vector<Field>&
                 if (a.squaredNorm() > 0.0)
                   diag[static_cast<std::size_t>(nl - 1)] +=
                       upper[static_cast<std::size_t>(nl - 1)] *
-                      bcs_.ghost_jacobian(p, cell_q(qb, cl), a.normalized());
+                      bcs_.ghost_jacobian(p, cell_q(qb, cl), a.normalized(),
+                                          residual_.face_speed(b, d, cl + s));
               }
               solve_block_tridiagonal(lower, diag, upper, rhs);
               for (int m = 0; m < nl; ++m) cell_q(xb, c0 + m * s) = rhs[static_cast<std::size_t>(m)];

@@ -27,7 +27,10 @@ class AdiSolver {
   /// ΔQ from the residual r = R(q) and the local steps dt (local_time_steps), added
   /// to q's real cells. Cell updates that would make p or T non-positive are scaled
   /// back (a pseudo-time safeguard; no effect on the converged state).
-  void step(FlowField& q, const FlowField& r, const std::vector<Field>& dt);
+  /// Dual time (dual_time.hpp): r = R*(q) and `time_coefficient` a₂/Δt > 0 adds the
+  /// physical-time term a₂ V/Δt ∂W/∂Q to D (and so to every factor); on a moving
+  /// grid the flux Jacobians use the face speeds of the residual.
+  void step(FlowField& q, const FlowField& r, const std::vector<Field>& dt, double time_coefficient = 0.0);
 
  private:
   const Residual& residual_;

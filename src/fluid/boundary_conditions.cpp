@@ -42,8 +42,26 @@ BoundaryConditions::BoundaryConditions(const MultiblockGrid& grid, const FreeStr
     c.outflow_pressure = fs.pressure;
     conditions_.push_back(c);
     dirichlet_cache_.emplace_back();
+    face_velocity_.emplace_back();
     names_.push_back(p.name);
   }
+}
+
+void BoundaryConditions::set_face_velocities(const MultiblockGrid& grid, int p, std::vector<Vec3> v) {
+  if (p < 0 || p >= static_cast<int>(conditions_.size()))
+    throw InputError(
+        fmt::format("set_face_velocities: patch {} does not exist ({} patches)", p, conditions_.size()));
+  const auto& patch = grid.patches().at(static_cast<std::size_t>(p));
+  const auto need =
+      static_cast<std::size_t>(patch.range.size(0)) * static_cast<std::size_t>(patch.range.size(1));
+  if (!v.empty() && v.size() != need)
+    throw InputError(fmt::format("set_face_velocities: patch {} ('{}') has {} faces, {} velocities given", p,
+                                 patch.name, need, v.size()));
+  face_velocity_[static_cast<std::size_t>(p)] = std::move(v);
+}
+
+void BoundaryConditions::clear_face_velocities() {
+  for (auto& v : face_velocity_) v.clear();
 }
 
 int BoundaryConditions::set_by_name(const std::string& name, const PatchCondition& c) {
@@ -108,23 +126,43 @@ Vec5 mirror_velocity(Vec5 q, const Vec3& n) {
 
 }  // namespace
 
-Vec5 BoundaryConditions::ghost_state(const PatchCondition& c, const Vec5& qi, const Vec3& n) const {
+// Moving walls (face_velocity given): u_w = v_f of the face, so the face value of u is
+// the grid velocity and no mass crosses the wall (v_f·n̂ = w_f, grid_motion.hpp).
+// The wall pressure keeps ∂p/∂n = 0. In the wall frame the normal momentum balance
+// gives ∂p/∂n = −ρ a_w·n̂ (a_w the wall acceleration), so the ghost pressure misses
+// ρ a_w h with h the distance between the first cell centre and its ghost. For a plunge
+// z0 sin ωt, a_w ≤ z0ω²; non-dimensionally Δp/(½ρU²) ≤ 2 (z0/c)(ωc/U)² (h/c). At the
+// Heathcote conditions (z0/c = 0.175, k = ωc/(2U) ≤ 1.82, i.e. ωc/U ≤ 3.64) and a wall
+// cell h/c ≤ 2e-3, this is ≤ 9e-3 of the dynamic pressure on the first cell, the size
+// of the O(h) error of the zero-gradient condition itself and far below the plunge's
+// C_p amplitude; and it does not depend on the Mach number (the low-Mach
+// preconditioning changes the pseudo-time path, not the steady balance). It is not
+// included; test_grid_motion checks the estimate against the plunge kinematics.
+Vec5 BoundaryConditions::ghost_state(const PatchCondition& c, const Vec5& qi, const Vec3& n,
+                                     const Vec3* face_velocity) const {
   Vec5 g = qi;
   switch (c.kind) {
     case BcKind::wall:
-      g.segment<3>(kU) = 2.0 * c.wall_velocity - qi.segment<3>(kU);
+      g.segment<3>(kU) = 2.0 * (face_velocity ? *face_velocity : c.wall_velocity) - qi.segment<3>(kU);
       if (c.isothermal) {
         g[kT] = 2.0 * c.wall_temperature - qi[kT];
         if (!(g[kT] > 0.0)) g[kT] = c.wall_temperature;  // keep the ghost admissible on coarse grids
       }
       return g;
     case BcKind::symmetry:
+      if (face_velocity) {  // mirror the velocity relative to the moving plane
+        const Vec3 rel = qi.segment<3>(kU) - *face_velocity;
+        g.segment<3>(kU) = *face_velocity + rel - 2.0 * rel.dot(n) * n;
+        return g;
+      }
       return mirror_velocity(qi, n);
     case BcKind::farfield: {
       if (n.squaredNorm() == 0.0) return c.farfield_state;
-      // Characteristic far field with the preconditioned eigen-system (Weiss & Smith 1995).
+      // Characteristic far field with the preconditioned eigen-system (Weiss & Smith 1995),
+      // eigenvalues relative to the moving face (V = u·n − w_f).
       const double ur = reference_velocity(qi, gas_, precon_);
-      const auto es = preconditioned_eigensystem(qi, n, ur, gas_);
+      const double w = face_velocity ? face_velocity->dot(n) : 0.0;
+      const auto es = preconditioned_eigensystem(qi, n, ur, gas_, w);
       const Vec5 dq = c.farfield_state - qi;
       for (int k = 0; k < 5; ++k)
         if (es.eigenvalues[k] < 0.0) g += es.right.col(k) * es.left.row(k).dot(dq);
@@ -182,12 +220,18 @@ void BoundaryConditions::apply_patch(const MultiblockGrid& grid, int p, FlowFiel
         }
     return;
   }
+  const auto& fv = face_velocity_[static_cast<std::size_t>(p)];
+  const int n0 = patch.range.size(0);
   for (int t1 = patch.range.lo[1]; t1 < patch.range.hi[1]; ++t1)
     for (int t0 = patch.range.lo[0]; t0 < patch.range.hi[0]; ++t0) {
       const Vec3 n = s.normal(t0, t1);
+      const Vec3* v =
+          fv.empty()
+              ? nullptr
+              : &fv[static_cast<std::size_t>((t0 - patch.range.lo[0]) + n0 * (t1 - patch.range.lo[1]))];
       for (int l = 0; l < kGhost; ++l) {
         const Vec5 qi = cell_q(f, lay.index(s.ijk(s.interior(l), t0, t1)));
-        cell_q(f, lay.index(s.ijk(s.ghost(l), t0, t1))) = ghost_state(c, qi, n);
+        cell_q(f, lay.index(s.ijk(s.ghost(l), t0, t1))) = ghost_state(c, qi, n, v);
       }
     }
 }
@@ -201,7 +245,7 @@ void BoundaryConditions::apply(const MultiblockGrid& grid, FlowField& q) const {
     if (conditions_[static_cast<std::size_t>(p)].kind == BcKind::dirichlet) apply_patch(grid, p, q);
 }
 
-Mat5 BoundaryConditions::ghost_jacobian(int p, const Vec5& qi, const Vec3& n) const {
+Mat5 BoundaryConditions::ghost_jacobian(int p, const Vec5& qi, const Vec3& n, double face_speed) const {
   const auto& c = conditions_.at(static_cast<std::size_t>(p));
   Mat5 b = Mat5::Zero();
   switch (c.kind) {
@@ -216,7 +260,7 @@ Mat5 BoundaryConditions::ghost_jacobian(int p, const Vec5& qi, const Vec3& n) co
     case BcKind::farfield: {
       if (n.squaredNorm() == 0.0) return b;
       const double ur = reference_velocity(qi, gas_, precon_);
-      const auto es = preconditioned_eigensystem(qi, n, ur, gas_);
+      const auto es = preconditioned_eigensystem(qi, n, ur, gas_, face_speed);
       b = Mat5::Identity();
       for (int k = 0; k < 5; ++k)
         if (es.eigenvalues[k] < 0.0) b -= es.right.col(k) * es.left.row(k);

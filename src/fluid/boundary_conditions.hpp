@@ -81,24 +81,36 @@ class BoundaryConditions {
   /// Sets every non-connection patch to a Dirichlet state function (MMS).
   void set_all_dirichlet(const StateFunction& exact);
 
+  /// Moving grids: grid velocity v_f of every cell face of patch p (index
+  /// (t0 − lo0) + n0 (t1 − lo1) over the patch range; GridMotion::patch_face_velocities).
+  /// A wall then moves with its faces (u_w = v_f per face, replacing wall_velocity), a
+  /// symmetry plane mirrors the velocity relative to the face, and the far field's
+  /// characteristics use V = u·n − v_f·n. Empty: the patch is at rest. Throws
+  /// InputError for a size that does not match the patch.
+  void set_face_velocities(const MultiblockGrid& grid, int p, std::vector<Vec3> velocities);
+  /// All patches at rest again.
+  void clear_face_velocities();
+
   /// Fills all ghost cells of q (boundary patches, connections, edges).
   void apply(const MultiblockGrid& grid, FlowField& q) const;
 
   /// ∂Q_ghost/∂Q_interior (first layer) of patch p at a face with outward unit normal n
-  /// and interior state q, for the implicit operator (zero: ghost frozen).
-  Mat5 ghost_jacobian(int p, const Vec5& q_interior, const Vec3& n) const;
+  /// and interior state q, for the implicit operator (zero: ghost frozen); `face_speed`
+  /// the face's normal grid speed (far field on a moving grid).
+  Mat5 ghost_jacobian(int p, const Vec5& q_interior, const Vec3& n, double face_speed = 0.0) const;
 
   const IdealGas& gas() const { return gas_; }
 
  private:
   void apply_patch(const MultiblockGrid& grid, int p, FlowField& q) const;
-  Vec5 ghost_state(const PatchCondition& c, const Vec5& qi, const Vec3& n) const;
+  Vec5 ghost_state(const PatchCondition& c, const Vec5& qi, const Vec3& n, const Vec3* face_velocity) const;
 
   std::vector<PatchCondition> conditions_;
   std::vector<std::string> names_;
   IdealGas gas_;
   PreconditionerOptions precon_;
   mutable std::vector<std::vector<Vec5>> dirichlet_cache_;  // per patch, filled on first apply
+  std::vector<std::vector<Vec3>> face_velocity_;            // per patch, per face (empty: at rest)
 };
 
 /// Fills edge ghost cells (outside exactly two faces) of every block by linear

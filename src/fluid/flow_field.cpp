@@ -41,4 +41,16 @@ std::optional<CellLocation> FlowField::find_inadmissible(const MultiblockGrid& g
   return std::nullopt;
 }
 
+std::optional<CellLocation> FlowField::find_non_finite(const MultiblockGrid& grid) const {
+  for (int b = 0; b < grid.block_count(); ++b) {
+    const auto& blk = grid.block(b);
+    for (int k = 0; k < blk.nk(); ++k)
+      for (int j = 0; j < blk.nj(); ++j)
+        for (int i = 0; i < blk.ni(); ++i)
+          if (!cell_q(block(b), blk.layout().index(i, j, k)).allFinite())
+            return CellLocation{b, blk.name(), i, j, k};
+  }
+  return std::nullopt;
+}
+
 }  // namespace fsi::fluid

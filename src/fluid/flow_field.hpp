@@ -55,6 +55,8 @@ class FlowField {
 
   /// First real cell whose state is not admissible (non-finite entry, p <= 0 or T <= 0).
   std::optional<CellLocation> find_inadmissible(const MultiblockGrid& grid) const;
+  /// First real cell with a non-finite entry (e.g. of a residual).
+  std::optional<CellLocation> find_non_finite(const MultiblockGrid& grid) const;
 
  private:
   std::vector<Field> blocks_;

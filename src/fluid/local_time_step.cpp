@@ -30,11 +30,14 @@ void local_time_steps(const Residual& residual, const FlowField& q, double cfl, 
           const double rho = density(qc, gas);
           double sum = 0.0;
           for (int d = 0; d < 3; ++d) {
+            const std::ptrdiff_t cu = c + lay.stride(d);
             const Vec3 s = 0.5 * (blk.face_vectors(d)[static_cast<std::size_t>(c)] +
-                                  blk.face_vectors(d)[static_cast<std::size_t>(c + lay.stride(d))]);
+                                  blk.face_vectors(d)[static_cast<std::size_t>(cu)]);
             const double a = s.norm();
             if (!(a > 0.0)) continue;
-            sum += spectral_radius(qc, s / a, ur.cell(c)[0], gas) * a;  // seed eq. 1 (Weiss & Smith 1995)
+            // moving grid: the cell's mean normal grid speed along S̄ (0 at rest)
+            const double w = 0.5 * (residual.face_speed(b, d, c) + residual.face_speed(b, d, cu));
+            sum += spectral_radius(qc, s / a, ur.cell(c)[0], gas, w) * a;  // seed eq. 1 (Weiss & Smith 1995)
             if (visc) sum += 2.0 * nu_factor / rho * a * a / v;
           }
           db.cell(c)[0] = sum > 0.0 ? cfl * v / sum : 0.0;

@@ -40,6 +40,32 @@ Residual::Residual(const MultiblockGrid& grid, const IdealGas& gas, const Spatia
     ur_.push_back(blk.make_field(1, 0.0));
     std::array<Field, 3> fl{blk.make_field(5), blk.make_field(5), blk.make_field(5)};
     flux_.push_back(std::move(fl));
+  }
+  build_gradient_weights();
+}
+
+void Residual::update_geometry() {
+  build_gradient_weights();
+  sample_source();
+}
+
+void Residual::set_face_speeds(std::vector<std::array<std::vector<double>, 3>> speeds) {
+  if (!speeds.empty()) {
+    if (speeds.size() != static_cast<std::size_t>(grid_.block_count()))
+      throw InputError(fmt::format("Residual::set_face_speeds: {} blocks given, the grid has {}",
+                                   speeds.size(), grid_.block_count()));
+    for (int b = 0; b < grid_.block_count(); ++b)
+      for (const auto& v : speeds[static_cast<std::size_t>(b)])
+        if (v.size() != grid_.block(b).layout().size())
+          throw InputError(fmt::format("Residual::set_face_speeds: block '{}' needs {} face slots, got {}",
+                                       grid_.block(b).name(), grid_.block(b).layout().size(), v.size()));
+  }
+  face_speed_ = std::move(speeds);
+}
+
+void Residual::build_gradient_weights() {
+  grad_weights_.clear();
+  for (const auto& blk : grid_.blocks()) {
     std::array<std::vector<double>, 3> w;
     if (viscous()) {
       const auto& lay = blk.layout();
@@ -89,19 +115,27 @@ Residual::Residual(const MultiblockGrid& grid, const IdealGas& gas, const Spatia
 }
 
 void Residual::set_source(const std::function<Vec5(const Vec3&)>& source) {
+  source_function_ = source;
+  sample_source();
+}
+
+void Residual::sample_source() {
   source_.clear();
+  if (!source_function_) return;
   for (const auto& blk : grid_.blocks()) {
     Field s = blk.make_field(5);
     for (int k = 0; k < blk.nk(); ++k)
       for (int j = 0; j < blk.nj(); ++j)
         for (int i = 0; i < blk.ni(); ++i)
-          cell_q(s, blk.layout().index(i, j, k)) = blk.volume(i, j, k) * source(blk.centre(i, j, k));
+          cell_q(s, blk.layout().index(i, j, k)) =
+              blk.volume(i, j, k) * source_function_(blk.centre(i, j, k));
     source_.push_back(std::move(s));
   }
 }
 
 void Residual::clear_source() {
   source_.clear();
+  source_function_ = nullptr;
 }
 
 void Residual::update_reference_velocity(const FlowField& q) {
@@ -186,7 +220,7 @@ void Residual::face_fluxes(int b, int d, const Field& q, Field& flux) const {
           const FaceStates st = muscl_face_states(cell_q(q, c - 2 * s), cell_q(q, c - s), cell_q(q, c),
                                                   cell_q(q, c + s), options_.muscl, h);
           const double ur = face_reference_velocity(b, c - s, c);
-          Vec5 f = roe_flux(st.left, st.right, area, ur, gas_, options_.roe);
+          Vec5 f = roe_flux(st.left, st.right, area, ur, gas_, options_.roe, face_speed(b, d, c));
           if (visc) {
             AuxiliaryStencil a;
             a.left = cell_q(q, c - s);

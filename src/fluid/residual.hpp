@@ -41,6 +41,22 @@ class Residual {
   /// must be finalized and outlive this object.
   Residual(const MultiblockGrid& grid, const IdealGas& gas, const SpatialOptions& options);
 
+  /// Moving grids: recomputes everything built from the grid's metrics (gradient
+  /// weights, the V·S source samples). Call after the grid's nodes and metrics change
+  /// (GridMotion::set_trial_nodes; DualTimeSolver does it).
+  void update_geometry();
+  /// Normal grid speed w_f of every face (per block, direction, slot of the block
+  /// layout; GridMotion::face_speeds): the fluxes become relative to the moving faces
+  /// (roe.hpp, gas.hpp). Empty: a grid at rest. Throws InputError on a size mismatch.
+  void set_face_speeds(std::vector<std::array<std::vector<double>, 3>> speeds);
+  /// w_f of the direction-d face slot c of block b (0 on a grid at rest).
+  double face_speed(int block, int d, std::ptrdiff_t c) const {
+    return face_speed_.empty() ? 0.0
+                               : face_speed_[static_cast<std::size_t>(block)][static_cast<std::size_t>(d)]
+                                            [static_cast<std::size_t>(c)];
+  }
+  bool moving() const { return !face_speed_.empty(); }
+
   /// Source term S(x) (per unit volume, added as −V S to R), sampled at cell centres.
   void set_source(const std::function<Vec5(const Vec3&)>& source);
   void clear_source();
@@ -63,12 +79,16 @@ class Residual {
 
  private:
   void face_fluxes(int b, int d, const Field& q, Field& flux) const;
+  void build_gradient_weights();
+  void sample_source();
 
   const MultiblockGrid& grid_;
   IdealGas gas_;
   SpatialOptions options_;
   std::vector<Field> ur_;
   std::vector<Field> source_;  // V*S per cell (empty: none)
+  std::function<Vec5(const Vec3&)> source_function_;
+  std::vector<std::array<std::vector<double>, 3>> face_speed_;  // w_f per face (empty: at rest)
   // Gradient weights per real face: grad Q = Σ_f φ_f w_fᵀ, 6 Vec3 = 18 doubles per face.
   std::vector<std::array<std::vector<double>, 3>> grad_weights_;
   std::vector<std::array<Field, 3>> flux_;  // per block and direction, 5 per face slot

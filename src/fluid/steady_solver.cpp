@@ -26,22 +26,7 @@ void validate(const SteadyOptions& o) {
     bad(fmt::format("rk_stages = {}: allowed 1..6", o.rk_stages));
 }
 
-namespace {
-
-// First real cell with a non-finite residual.
-std::optional<CellLocation> find_non_finite(const MultiblockGrid& grid, const FlowField& r) {
-  for (int b = 0; b < grid.block_count(); ++b) {
-    const auto& blk = grid.block(b);
-    for (int k = 0; k < blk.nk(); ++k)
-      for (int j = 0; j < blk.nj(); ++j)
-        for (int i = 0; i < blk.ni(); ++i)
-          if (!cell_q(r.block(b), blk.layout().index(i, j, k)).allFinite())
-            return CellLocation{b, blk.name(), i, j, k};
-  }
-  return std::nullopt;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 SteadyResult solve_steady(const BoundaryConditions& bcs, Residual& residual, FlowField& q,
                           const SteadyOptions& o) {
@@ -78,7 +63,7 @@ SteadyResult solve_steady(const BoundaryConditions& bcs, Residual& residual, Flo
       const auto loc = q.find_inadmissible(grid).value_or(CellLocation{0, grid.block(0).name(), -1, -1, -1});
       fail(loc, it, std::string("residual evaluation failed (") + e.what() + ")");
     }
-    if (auto bad = find_non_finite(grid, r)) fail(*bad, it, "non-finite residual");
+    if (auto bad = r.find_non_finite(grid)) fail(*bad, it, "non-finite residual");
     const ResidualNorms n = residual_norms(grid, r);
     res.history.push_back(n.l2);
     const double rc = n.l2[0];

@@ -1,0 +1,281 @@
+#include "fluid/dual_time.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "core/parallel_errors.hpp"
+#include "fluid/local_time_step.hpp"
+
+namespace fsi::fluid {
+
+void validate(const DualTimeOptions& o) {
+  auto bad = [](const std::string& what) { throw InputError("dual time stepping: " + what); };
+  if (!(o.dt > 0.0) || !std::isfinite(o.dt)) bad(fmt::format("dt = {}: must be finite and > 0", o.dt));
+  if (!std::isfinite(o.start_time)) bad(fmt::format("start_time = {}: must be finite", o.start_time));
+  if (o.max_inner < 1) bad(fmt::format("max_inner = {}: at least 1 inner iteration is needed", o.max_inner));
+  if (!(o.relative_tolerance > 0.0 && o.relative_tolerance < 1.0))
+    bad(fmt::format("relative_tolerance = {}: must be in (0, 1)", o.relative_tolerance));
+  if (!(o.absolute_tolerance >= 0.0) || !std::isfinite(o.absolute_tolerance))
+    bad(fmt::format("absolute_tolerance = {}: must be finite and >= 0", o.absolute_tolerance));
+  if (!(o.cfl > 0.0) || !std::isfinite(o.cfl)) bad(fmt::format("cfl = {}: must be finite and > 0", o.cfl));
+  if (!(o.cfl_start > 0.0) || !std::isfinite(o.cfl_start))
+    bad(fmt::format("cfl_start = {}: must be finite and > 0", o.cfl_start));
+  if (o.cfl_ramp < 0) bad(fmt::format("cfl_ramp = {}: must be >= 0", o.cfl_ramp));
+}
+
+double StepReport::drop() const {
+  double d = 0.0;
+  for (int e = 0; e < 5; ++e)
+    if (first[e] > 0.0) d = std::max(d, last[e] / first[e]);
+  return d;
+}
+
+namespace {
+
+// BDF coefficients of the physical-time term: (a2 V^{n+1}W^{n+1} − a1 V^nW^n + a0 V^{n−1}W^{n−1})/Δt.
+struct Bdf {
+  double a2, a1, a0;
+};
+Bdf bdf(BdfOrder order) {
+  return order == BdfOrder::bdf2 ? Bdf{1.5, 2.0, 0.5} : Bdf{1.0, 1.0, 0.0};
+}
+
+// V W(Q) of every real cell into out (5 per cell).
+void volume_times_w(const MultiblockGrid& grid, const FlowField& q, int b, const std::vector<double>& volumes,
+                    const IdealGas& gas, Field& out) {
+  const auto& blk = grid.block(b);
+  const auto& lay = blk.layout();
+  for (int k = 0; k < blk.nk(); ++k)
+    for (int j = 0; j < blk.nj(); ++j)
+      for (int i = 0; i < blk.ni(); ++i) {
+        const std::ptrdiff_t c = lay.index(i, j, k);
+        cell_q(out, c) =
+            volumes[static_cast<std::size_t>(c)] * conservative_from_primitive(cell_q(q.block(b), c), gas);
+      }
+}
+
+}  // namespace
+
+DualTimeSolver::DualTimeSolver(MultiblockGrid& grid, Residual& residual, BoundaryConditions& bcs,
+                               const FlowField& initial, const DualTimeOptions& options)
+    : grid_(grid),
+      residual_(residual),
+      bcs_(bcs),
+      options_(options),
+      motion_(grid),
+      adi_(residual, bcs),
+      time_(options.start_time) {
+  validate(options_);
+  if (&residual.grid() != &grid)
+    throw InputError("DualTimeSolver: the residual must be built on the grid the solver moves");
+  if (initial.block_count() != grid.block_count())
+    throw InputError(fmt::format("DualTimeSolver: initial state has {} blocks, the grid {}",
+                                 initial.block_count(), grid.block_count()));
+  if (auto bad = initial.find_inadmissible(grid))
+    throw InputError("DualTimeSolver: initial flow state not admissible in " + bad->text());
+  q_n_ = initial;
+  bcs_.apply(grid_, q_n_);
+  q_nm1_ = q_n_;
+  q_ = q_n_;
+  r_ = q_n_;
+  for (const auto& blk : grid.blocks()) {
+    vw_n_.push_back(blk.make_field(5));
+    vw_nm1_.push_back(blk.make_field(5));
+  }
+  store_committed_sums();
+  motion_.set_trial_at_rest(options_.dt, trial_order());
+  refresh_geometry(true);
+}
+
+BdfOrder DualTimeSolver::trial_order() const {
+  return step_ == 0 && options_.bdf1_first_step ? BdfOrder::bdf1 : BdfOrder::bdf2;
+}
+
+void DualTimeSolver::store_committed_sums() {
+  const auto& gas = residual_.gas();
+  for (int b = 0; b < grid_.block_count(); ++b) {
+    volume_times_w(grid_, q_n_, b, motion_.volumes_n(b), gas, vw_n_[static_cast<std::size_t>(b)]);
+    volume_times_w(grid_, q_nm1_, b, motion_.volumes_nm1(b), gas, vw_nm1_[static_cast<std::size_t>(b)]);
+  }
+}
+
+void DualTimeSolver::refresh_geometry(bool metrics_changed) {
+  const bool moving = motion_.moving();
+  if (metrics_changed && (moving || geometry_moved_)) residual_.update_geometry();
+  residual_.set_face_speeds(moving ? motion_.face_speeds()
+                                   : std::vector<std::array<std::vector<double>, 3>>{});
+  const auto& patches = grid_.patches();
+  for (int p = 0; p < static_cast<int>(patches.size()); ++p) {
+    if (patches[static_cast<std::size_t>(p)].connection >= 0) continue;
+    bcs_.set_face_velocities(
+        grid_, p,
+        moving ? motion_.patch_face_velocities(patches[static_cast<std::size_t>(p)]) : std::vector<Vec3>{});
+  }
+  geometry_moved_ = geometry_moved_ || moving;
+}
+
+void DualTimeSolver::set_trial_grid(const std::vector<std::vector<Vec3>>& nodes) {
+  motion_.set_trial_nodes(nodes, options_.dt, trial_order());
+  refresh_geometry(true);
+}
+
+void DualTimeSolver::set_trial_grid(const NodeMap& map) {
+  set_trial_grid(motion_.nodes_from_map(map, trial_time()));
+}
+
+// R* = (a2 V^{n+1} W(q) − a1 V^n W^n + a0 V^{n−1} W^{n−1})/Δt + R(q): seed eq. 1 with the
+// BDF2 real-time derivative (seed §2.1), in the conservative d(VW)/dt form.
+void DualTimeSolver::unsteady_residual(FlowField& q, FlowField& r) {
+  bcs_.apply(grid_, q);
+  residual_.evaluate(q, r);
+  const Bdf c = bdf(trial_order());
+  const double inv_dt = 1.0 / options_.dt;
+  const auto& gas = residual_.gas();
+  for (int b = 0; b < grid_.block_count(); ++b) {
+    const auto& blk = grid_.block(b);
+    const auto& lay = blk.layout();
+    const auto& vol = blk.volumes();
+    const Field& qb = q.block(b);
+    Field& rb = r.block(b);
+    const Field& wn = vw_n_[static_cast<std::size_t>(b)];
+    const Field& wm = vw_nm1_[static_cast<std::size_t>(b)];
+    ParallelErrors errors;
+#pragma omp parallel for collapse(2) schedule(static) if (parallel_worthwhile(lay))
+    for (int k = 0; k < blk.nk(); ++k)
+      for (int j = 0; j < blk.nj(); ++j)
+        errors.run([&] {
+          for (int i = 0; i < blk.ni(); ++i) {
+            const std::ptrdiff_t cc = lay.index(i, j, k);
+            const Vec5 w = conservative_from_primitive(cell_q(qb, cc), gas);
+            cell_q(rb, cc) += inv_dt * (c.a2 * vol[static_cast<std::size_t>(cc)] * w - c.a1 * cell_q(wn, cc) +
+                                        c.a0 * cell_q(wm, cc));
+          }
+        });
+    errors.rethrow();
+  }
+}
+
+StepReport DualTimeSolver::iterate() {
+  StepReport rep;
+  rep.step = step_ + 1;
+  rep.time = trial_time();
+  rep.order = trial_order();
+  const double time_coefficient = bdf(rep.order).a2 / options_.dt;
+  auto fail = [&](const CellLocation& loc, int it, const std::string& what) {
+    q_ = q_n_;  // the trial restarts from the committed state
+    throw NumericalError(
+        fmt::format("{}: physical step {} (t = {:.6g}) diverged at inner iteration {}: {} in {}; the trial "
+                    "state was reset "
+                    "to step {}",
+                    options_.label, rep.step, rep.time, it, what, loc.text(), step_));
+  };
+  auto where = [&]() {
+    return q_.find_inadmissible(grid_).value_or(CellLocation{0, grid_.block(0).name(), -1, -1, -1});
+  };
+  for (int it = 0;; ++it) {
+    try {
+      unsteady_residual(q_, r_);
+    } catch (const NumericalError& e) {
+      fail(where(), it, std::string("residual evaluation failed (") + e.what() + ")");
+    }
+    if (auto bad = r_.find_non_finite(grid_)) fail(*bad, it, "non-finite residual");
+    const Vec5 l2 = residual_norms(grid_, r_).l2;
+    if (it == 0) rep.first = l2;
+    rep.last = l2;
+    rep.inner_iterations = it;
+    bool done = true;
+    for (int e = 0; e < 5; ++e)
+      done = done &&
+             (l2[e] <= options_.absolute_tolerance || l2[e] <= options_.relative_tolerance * rep.first[e]);
+    if (done) {
+      rep.converged = true;
+      break;
+    }
+    if (it >= options_.max_inner) break;
+    try {
+      local_time_steps(residual_, q_, ramped_cfl(it, options_.cfl_start, options_.cfl, options_.cfl_ramp),
+                       dtau_);
+      adi_.step(q_, r_, dtau_, time_coefficient);
+    } catch (const NumericalError& e) {
+      fail(where(), it + 1, std::string("update failed (") + e.what() + ")");
+    }
+    if (auto bad = q_.find_inadmissible(grid_)) fail(*bad, it + 1, "non-finite or non-positive p/T");
+  }
+  bcs_.apply(grid_, q_);
+  log::info("{} step {} t = {:.6g} (BDF{}): {} inner iterations, residual drop {:.3e}{}", options_.label,
+            rep.step, rep.time, static_cast<int>(rep.order), rep.inner_iterations, rep.drop(),
+            rep.converged ? "" : " (NOT converged)");
+  if (!rep.converged) {
+    const std::string msg = fmt::format(
+        "{}: physical step {} (t = {:.6g}) not converged after {} inner iterations: L2 of R*/V per equation "
+        "{:.3e} {:.3e} {:.3e} {:.3e} {:.3e}, drop {:.3e} {:.3e} {:.3e} {:.3e} {:.3e} (need <= {:.3e} or "
+        "absolute <= {:.3e})",
+        options_.label, rep.step, rep.time, rep.inner_iterations, rep.last[0], rep.last[1], rep.last[2],
+        rep.last[3], rep.last[4], rep.first[0] > 0 ? rep.last[0] / rep.first[0] : 0.0,
+        rep.first[1] > 0 ? rep.last[1] / rep.first[1] : 0.0,
+        rep.first[2] > 0 ? rep.last[2] / rep.first[2] : 0.0,
+        rep.first[3] > 0 ? rep.last[3] / rep.first[3] : 0.0,
+        rep.first[4] > 0 ? rep.last[4] / rep.first[4] : 0.0, options_.relative_tolerance,
+        options_.absolute_tolerance);
+    if (options_.fail_on_unconverged) throw NumericalError(msg);
+    log::warn("{}", msg);
+  }
+  return rep;
+}
+
+void DualTimeSolver::restart_trial() {
+  q_ = q_n_;
+}
+
+void DualTimeSolver::commit() {
+  std::swap(q_nm1_, q_n_);
+  q_n_ = q_;  // same sizes: no reallocation
+  motion_.commit();
+  ++step_;
+  time_ = options_.start_time + step_ * options_.dt;
+  std::swap(vw_nm1_, vw_n_);
+  const auto& gas = residual_.gas();
+  for (int b = 0; b < grid_.block_count(); ++b)
+    volume_times_w(grid_, q_n_, b, motion_.volumes_n(b), gas, vw_n_[static_cast<std::size_t>(b)]);
+  refresh_geometry(false);  // trial at rest on x^n (GridMotion::commit): new face speeds, same metrics
+}
+
+StepReport DualTimeSolver::advance(const NodeMap* map) {
+  if (map) set_trial_grid(*map);
+  const StepReport rep = iterate();
+  commit();
+  return rep;
+}
+
+DualTimeState DualTimeSolver::state() const {
+  return DualTimeState{step_, time_, q_n_, q_nm1_, motion_.nodes_n(), motion_.nodes_nm1()};
+}
+
+void DualTimeSolver::restore(const DualTimeState& s) {
+  if (s.q_n.block_count() != grid_.block_count() || s.q_nm1.block_count() != grid_.block_count())
+    throw InputError(fmt::format("DualTimeSolver::restore: state has {} / {} blocks, the grid {}",
+                                 s.q_n.block_count(), s.q_nm1.block_count(), grid_.block_count()));
+  for (int b = 0; b < grid_.block_count(); ++b)
+    if (!(s.q_n.block(b).layout() == grid_.block(b).layout()) ||
+        !(s.q_nm1.block(b).layout() == grid_.block(b).layout()))
+      throw InputError(fmt::format("DualTimeSolver::restore: block {} of the state does not match block '{}'",
+                                   b, grid_.block(b).name()));
+  motion_.restore(s.nodes_n, s.nodes_nm1, s.step);
+  step_ = s.step;
+  time_ = s.time;
+  q_n_ = s.q_n;
+  q_nm1_ = s.q_nm1;
+  bcs_.apply(grid_, q_n_);
+  q_ = q_n_;
+  store_committed_sums();
+  motion_.set_trial_at_rest(options_.dt, trial_order());
+  geometry_moved_ = true;  // the metrics changed: rebuild what depends on them
+  refresh_geometry(true);
+}
+
+}  // namespace fsi::fluid

@@ -1,0 +1,161 @@
+#pragma once
+// Time-accurate flow by dual time stepping (seed §2.1: "the real-time derivative
+// term is discretised by the second-order backward difference formula" with
+// sub-iterations in pseudo-time by the preconditioned AF-ADI; Jameson 1991, AIAA
+// 91-1596, for dual time; Weiss & Smith 1995 for the preconditioned pseudo-time term).
+//
+// Each physical step t_n → t_{n+1} = t_n + Δt solves R*(Q^{n+1}) = 0 with
+//   R*(Q) = (a₂ V^{n+1} W(Q) − a₁ V^n W^n + a₀ V^{n−1} W^{n−1}) / Δt + R(Q),
+// conservative W (seed eq. 2) in the conservative d(VW)/dt form (the one in which the
+// geometric conservation law matters: grid_motion.hpp), R the finite-volume residual
+// on the grid at t_{n+1} with the fluxes relative to the moving faces (residual.hpp),
+// and (a₂, a₁, a₀) = (3/2, 2, 1/2) for BDF2 and (1, 1, 0) for BDF1.
+// Pseudo-time iterations V Γ dQ/dτ = −R* use AF-ADI (adi.hpp) whose diagonal gains
+// the physical-time term: D = V Γ/Δτ + a₂ V/Δt ∂W/∂Q.
+//
+// Start: the first step is BDF1 (as CFL3D does: Krist, Biedron & Rumsey 1998, CFL3D
+// User's Manual v5, NASA TM-1998-208444): its local error is O(Δt²) in ONE step, so the
+// global error stays O(Δt²) (one O(Δt²) contribution, not O(1/Δt) of them; BDF2 is
+// zero-stable, so a start-up error is carried, not amplified). The temporal-order
+// tests verify this (order ≥ 1.9 with the BDF1 step included).
+//
+// Inner convergence: after each ADI iteration the L2 norm of R*/V per equation
+// (residual_norms) is compared with the first inner iteration's; the step has
+// converged when every equation e has l2_e ≤ absolute_tolerance or
+// l2_e ≤ relative_tolerance · l2_e(first). At max_inner iterations without
+// convergence the step is reported as not converged (StepReport::converged, a warning
+// log naming the step, the count and the reached drop per equation), never silently
+// accepted; with fail_on_unconverged the caller gets a NumericalError instead.
+// Each step logs one info line: step, time, inner count, residual drop.
+//
+// Coupling API (one physical step at a time, with redo):
+//   set_trial_grid(x^{n+1}) → iterate() → read trial() → [set_trial_grid(new x^{n+1})
+//   → iterate() …] → commit().
+// The committed levels (Q^n, Q^{n−1}, x^n, x^{n−1}) never change before commit();
+// restart_trial() sets the inner iterate back to Q^n to redo the step from scratch.
+// All work storage (residual, local steps, ADI sweeps, BDF sums) is allocated once.
+
+#include <string>
+#include <vector>
+
+#include "fluid/adi.hpp"
+#include "fluid/boundary_conditions.hpp"
+#include "fluid/grid_motion.hpp"
+#include "fluid/residual.hpp"
+
+namespace fsi::fluid {
+
+struct DualTimeOptions {
+  double dt = 0.0;          ///< physical time step Δt (> 0; constant over the run)
+  double start_time = 0.0;  ///< t_0
+  int max_inner = 50;       ///< cap on inner (pseudo-time) iterations per step (≥ 1)
+  /// Relative criterion: every equation's L2 of R*/V dropped by this factor from the
+  /// first inner iteration of the step (in (0, 1)).
+  double relative_tolerance = 1e-6;
+  /// Absolute criterion on every equation's L2 of R*/V (≥ 0; an equation that is
+  /// identically zero, e.g. w-momentum in 2D, meets it).
+  double absolute_tolerance = 1e-12;
+  double cfl = 20.0;                 ///< pseudo-time CFL of the inner iterations
+  double cfl_start = 20.0;           ///< first inner iteration's CFL (geometric ramp to cfl)
+  int cfl_ramp = 0;                  ///< inner iterations of the ramp within each step (0: none)
+  bool bdf1_first_step = true;       ///< first step BDF1 (else BDF2 with Q^{−1} = Q^0 and x^{−1} = x^0)
+  bool fail_on_unconverged = false;  ///< throw NumericalError for a step not converged at max_inner
+  std::string label = "unsteady";    ///< log label
+};
+
+/// Throws InputError naming the field and the allowed range.
+void validate(const DualTimeOptions& options);
+
+/// Outcome of the inner iterations of one physical step.
+struct StepReport {
+  int step = 0;       ///< n + 1
+  double time = 0.0;  ///< t_{n+1}
+  BdfOrder order = BdfOrder::bdf2;
+  int inner_iterations = 0;  ///< ADI iterations done
+  bool converged = false;
+  Vec5 first = Vec5::Zero();  ///< L2 of R*/V per equation before the first inner iteration
+  Vec5 last = Vec5::Zero();   ///< ... after the last one
+  /// Largest over the equations of last/first (0 where first = 0).
+  double drop() const;
+};
+
+/// Committed state of a run (checkpoint/restart): Q^n, Q^{n−1}, x^n, x^{n−1}.
+struct DualTimeState {
+  int step = 0;
+  double time = 0.0;
+  FlowField q_n, q_nm1;
+  std::vector<std::vector<Vec3>> nodes_n, nodes_nm1;
+};
+
+class DualTimeSolver {
+ public:
+  /// The grid (moved by this solver through its GridMotion), residual and boundary
+  /// conditions must outlive the solver. `initial` (real cells) is Q^0 = Q^{−1}.
+  /// Throws InputError for bad options or an inadmissible initial state.
+  DualTimeSolver(MultiblockGrid& grid, Residual& residual, BoundaryConditions& bcs, const FlowField& initial,
+                 const DualTimeOptions& options);
+
+  const DualTimeOptions& options() const { return options_; }
+  /// Committed steps n and time t_n.
+  int step() const { return step_; }
+  double time() const { return time_; }
+  /// t_{n+1} of the trial step.
+  double trial_time() const { return time_ + options_.dt; }
+  /// BDF order of the trial step (BDF1 on the first step unless disabled).
+  BdfOrder trial_order() const;
+
+  /// Committed Q^n and Q^{n−1} (ghosts filled for Q^n) and the inner iterate of Q^{n+1}.
+  const FlowField& solution() const { return q_n_; }
+  const FlowField& previous() const { return q_nm1_; }
+  const FlowField& trial() const { return q_; }
+  /// The inner iterate, e.g. to set an extrapolated initial guess before iterate().
+  FlowField& trial() { return q_; }
+  const GridMotion& motion() const { return motion_; }
+  const MultiblockGrid& grid() const { return grid_; }
+
+  /// Grid of the trial step: real nodes of every block at t_{n+1} (GridMotion::
+  /// set_trial_nodes), then residual geometry, face speeds and wall velocities are
+  /// refreshed. Without a call the trial grid is at rest (x^{n+1} = x^n).
+  void set_trial_grid(const std::vector<std::vector<Vec3>>& nodes);
+  /// Same from a prescribed motion x(X, t_{n+1}).
+  void set_trial_grid(const NodeMap& map);
+
+  /// Inner iterations on the trial step from the current iterate; logs and returns the
+  /// report. Throws NumericalError on divergence (non-finite residual or inadmissible
+  /// state, naming step, inner iteration, block and cell; the iterate is reset to Q^n)
+  /// and, with fail_on_unconverged, for a step not converged at max_inner.
+  StepReport iterate();
+  /// Inner iterate ← Q^n (redo the step from the committed state; the grid stays).
+  void restart_trial();
+  /// Accepts the trial: Q^{n−1} ← Q^n, Q^n ← iterate, x likewise, t_n ← t_{n+1}.
+  void commit();
+  /// One whole step: set_trial_grid(map at t_{n+1}) if given, iterate, commit.
+  StepReport advance(const NodeMap* map = nullptr);
+
+  /// R*(q) of the trial step into r (ghosts of q are filled first; real cells of r).
+  void unsteady_residual(FlowField& q, FlowField& r);
+
+  /// Checkpoint of the committed state, and its restoration (grid to x^n, trial at rest).
+  DualTimeState state() const;
+  void restore(const DualTimeState& s);
+
+ private:
+  void refresh_geometry(bool metrics_changed);
+  void store_committed_sums();
+
+  MultiblockGrid& grid_;
+  Residual& residual_;
+  BoundaryConditions& bcs_;
+  DualTimeOptions options_;
+  GridMotion motion_;
+  AdiSolver adi_;
+  int step_ = 0;
+  double time_ = 0.0;
+  FlowField q_n_, q_nm1_, q_;         // committed Q^n, Q^{n−1}; inner iterate
+  FlowField r_;                       // R* work field
+  std::vector<Field> dtau_;           // local pseudo-time steps
+  std::vector<Field> vw_n_, vw_nm1_;  // V^n W^n and V^{n−1} W^{n−1} per cell
+  bool geometry_moved_ = false;       // the grid has moved at some step (metrics-derived data to refresh)
+};
+
+}  // namespace fsi::fluid
