@@ -26,8 +26,6 @@ void validate(const SteadyOptions& o) {
     bad(fmt::format("rk_stages = {}: allowed 1..6", o.rk_stages));
 }
 
-namespace {}  // namespace
-
 SteadyResult solve_steady(const BoundaryConditions& bcs, Residual& residual, FlowField& q,
                           const SteadyOptions& o) {
   validate(o);

@@ -256,12 +256,14 @@ void StructuredBlock::compute_metrics() {
   volume_.assign(size, 0.0);
   centre_.assign(size, Vec3::Zero());
 
+  // Small blocks run serially (the threshold of parallel_worthwhile, flow_field.hpp): a
+  // moving grid recomputes the metrics every step, where fork/join would dominate.
   for (int d = 0; d < 3; ++d) {
     std::array<int, 3> hi{n[0] + kGhost - 1, n[1] + kGhost - 1, n[2] + kGhost - 1};
     hi[static_cast<std::size_t>(d)] += 1;
     auto& fv = face_vector_[static_cast<std::size_t>(d)];
     auto& fc = face_centre_[static_cast<std::size_t>(d)];
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (layout_.cell_count() >= 16384)
     for (int k = -kGhost; k <= hi[2]; ++k)
       for (int j = -kGhost; j <= hi[1]; ++j)
         for (int i = -kGhost; i <= hi[0]; ++i) {
@@ -272,7 +274,7 @@ void StructuredBlock::compute_metrics() {
   }
 
   std::vector<double> h2cell(size, 0.0);  // squared longest edge, for the checks below
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (layout_.cell_count() >= 16384)
   for (int k = -kGhost; k < n[2] + kGhost; ++k)
     for (int j = -kGhost; j < n[1] + kGhost; ++j)
       for (int i = -kGhost; i < n[0] + kGhost; ++i) {

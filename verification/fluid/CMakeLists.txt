@@ -49,3 +49,7 @@ fsi_add_test(test_steady_solver SOURCES test_steady_solver.cpp
              LABELS verification TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_boundary_conditions SOURCES test_boundary_conditions.cpp
              LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+
+# Tests of the unsteady solver on moving and deforming grids.
+fsi_add_test(test_grid_motion SOURCES test_grid_motion.cpp
+             LABELS verification TIMEOUT 60 LIBS fsi_fluid)
