@@ -241,6 +241,10 @@ void BoundaryConditions::apply(const MultiblockGrid& grid, FlowField& q) const {
   for (int p = 0; p < np; ++p) apply_patch(grid, p, q);
   grid.exchange(q.blocks());
   fill_edge_ghosts(grid, q);
+  // Edge ghosts next to a connection from the donor (its real cells, or its boundary
+  // ghosts filled above): the viscous auxiliary cells at block edges then see the
+  // values a single block would have (a two-block split gives the single-block residual).
+  if (!grid.connections().empty()) grid.exchange(q.blocks(), true);
   for (int p = 0; p < np; ++p)
     if (conditions_[static_cast<std::size_t>(p)].kind == BcKind::dirichlet) apply_patch(grid, p, q);
 }

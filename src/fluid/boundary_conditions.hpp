@@ -2,7 +2,8 @@
 // Boundary conditions of the finite-volume solver: they fill the two ghost-cell
 // layers of every boundary patch (seed §2.1), then the grid's exchange fills the
 // interface/periodic ghosts, then edge ghost cells (outside two block faces,
-// needed by the viscous auxiliary cells) are filled by linear extrapolation.
+// needed by the viscous auxiliary cells) are filled by linear extrapolation, and
+// finally those next to a connection are copied from the donor (exchange with edges).
 //
 // Kinds (patch type of the grid → default kind):
 //   wall      no-slip, wall velocity u_w: u_g = 2u_w − u_i; adiabatic T_g = T_i or

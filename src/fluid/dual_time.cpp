@@ -154,6 +154,9 @@ void DualTimeSolver::unsteady_residual(FlowField& q, FlowField& r) {
             const Vec5 w = conservative_from_primitive(cell_q(qb, cc), gas);
             cell_q(rb, cc) += inv_dt * (c.a2 * vol[static_cast<std::size_t>(cc)] * w - c.a1 * cell_q(wn, cc) +
                                         c.a0 * cell_q(wm, cc));
+            if (state_source_)
+              cell_q(rb, cc) -= vol[static_cast<std::size_t>(cc)] *
+                                state_source_(blk.centres()[static_cast<std::size_t>(cc)], cell_q(qb, cc));
           }
         });
     errors.rethrow();

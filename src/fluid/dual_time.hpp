@@ -35,6 +35,7 @@
 // restart_trial() sets the inner iterate back to Q^n to redo the step from scratch.
 // All work storage (residual, local steps, ADI sweeps, BDF sums) is allocated once.
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -135,6 +136,12 @@ class DualTimeSolver {
   /// R*(q) of the trial step into r (ghosts of q are filled first; real cells of r).
   void unsteady_residual(FlowField& q, FlowField& r);
 
+  /// A state-dependent source S(x, Q) per unit volume, added to R* as −V S (explicit in
+  /// the inner iterations: not in the ADI operator). Verification hook (e.g. the ODE
+  /// dW/dt = S(W) in one cell); empty: none. It must not throw.
+  using StateSource = std::function<Vec5(const Vec3& centre, const Vec5& q)>;
+  void set_state_source(StateSource source) { state_source_ = std::move(source); }
+
   /// Checkpoint of the committed state, and its restoration (grid to x^n, trial at rest).
   DualTimeState state() const;
   void restore(const DualTimeState& s);
@@ -155,7 +162,8 @@ class DualTimeSolver {
   FlowField r_;                       // R* work field
   std::vector<Field> dtau_;           // local pseudo-time steps
   std::vector<Field> vw_n_, vw_nm1_;  // V^n W^n and V^{n−1} W^{n−1} per cell
-  bool geometry_moved_ = false;       // the grid has moved at some step (metrics-derived data to refresh)
+  StateSource state_source_;
+  bool geometry_moved_ = false;  // the grid has moved at some step (metrics-derived data to refresh)
 };
 
 }  // namespace fsi::fluid

@@ -53,3 +53,5 @@ fsi_add_test(test_boundary_conditions SOURCES test_boundary_conditions.cpp
 # Tests of the unsteady solver on moving and deforming grids.
 fsi_add_test(test_grid_motion SOURCES test_grid_motion.cpp
              LABELS verification TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_dual_time SOURCES test_dual_time.cpp
+             LABELS verification TIMEOUT 120 LIBS fsi_fluid)
