@@ -242,3 +242,223 @@ TEST(DualTime, Bdf2AmplitudeAndPhasePerPeriodOnAnOscillatingSource) {
     EXPECT_GE(std::log2(amp_loss[m] / amp_loss[m + 1]), 2.7);  // 2.83 for N 25 → 50, → 3 as N grows
   }
 }
+
+namespace {
+
+// A smooth non-uniform state on the unit box (all five variables vary).
+Vec5 wavy_state(const FreeStream& fs, const Vec3& x) {
+  const double pi = std::numbers::pi;
+  Vec5 q = fs.primitive;
+  q[kP] *= 1.0 + 0.05 * std::sin(2 * pi * x.x()) * std::cos(pi * x.y());
+  q[kU] += 0.2 * std::cos(pi * x.y()) * std::sin(pi * x.z());
+  q[kV] += 0.1 * std::sin(pi * x.x() + 0.3);
+  q[kW] += 0.15 * std::cos(pi * x.x()) * std::sin(2 * pi * x.y());
+  q[kT] *= 1.0 + 0.03 * std::cos(pi * (x.x() + x.y() + x.z()));
+  return q;
+}
+
+}  // namespace
+
+// Multi-block: on a deforming grid (face speeds, refreshed gradient weights) the residual
+// of a two-block split equals the single-block residual cell by cell, viscous terms at
+// block edges included (edge ghosts next to the interface come from the donor).
+TEST(DualTime, TwoBlockResidualEqualsOneBlockResidualOnAMovingGrid) {
+  const FreeStream fs = free_stream(0.3, 50.0);
+  BoxSpec s = distorted_spec(6);
+  s.jitter = 0.1;
+  DualTimeOptions o;
+  o.dt = 0.05;
+  std::vector<FlowRun> runs;
+  std::vector<FlowField> r;
+  for (int blocks : {1, 2}) {
+    auto g = test::split_box(s, blocks);
+    FlowField q0(*g, fs.primitive);
+    q0.set_from_function(*g, [&](const Vec3& x) { return wavy_state(fs, x); });
+    runs.push_back(make_run(std::move(g), fs, &q0, o));
+    auto& run = runs.back();
+    run.solver->set_trial_grid(bubble_deformation(0.06));
+    FlowField q = run.solver->trial(), rr = q;
+    run.solver->unsteady_residual(q, rr);
+    r.push_back(rr);
+  }
+  const auto& g1 = *runs[0].grid;
+  const auto& g2 = *runs[1].grid;
+  double worst = 0.0, size = 0.0;
+  for (int k = 0; k < 6; ++k)
+    for (int j = 0; j < 6; ++j)
+      for (int i = 0; i < 6; ++i) {
+        const Vec5 a = cell_q(r[0].block(0), g1.block(0).layout().index(i, j, k));
+        const int b = i / 3;
+        const Vec5 c = cell_q(r[1].block(b), g2.block(b).layout().index(i - 3 * b, j, k));
+        worst = std::max(worst, (a - c).cwiseAbs().maxCoeff());
+        size = std::max(size, a.cwiseAbs().maxCoeff());
+      }
+  // Round-off of sums of O(10) face fluxes of the size of the largest residual entry.
+  EXPECT_TRUE(fsi::testing::report_at_most("two-block vs one-block residual (moving, viscous)",
+                                           "max |difference| / max |R*|", worst / size, 1e-12));
+}
+
+// Galilean consistency: flow Q on a grid translating with V equals, in the moving frame,
+// the flow with the free stream u∞ − V on the fixed grid (without preconditioning the
+// scheme is frame-invariant: fluxes relative to the faces, dissipation from relative
+// eigenvalues, Γ and ∂W/∂Q transform together). Periodic box: no boundary conditions.
+TEST(DualTime, TranslatingGridEqualsFixedGridWithRelativeFreeStream) {
+  const Vec3 v(0.4, -0.3, 0.0);
+  BoxSpec s;
+  s.ni = s.nj = 8;
+  s.nk = 1;
+  s.lx = s.ly = 2.0;
+  s.lz = 0.25;
+  s.origin = Vec3(-1, -1, 0);
+  s.distortion = 0.05;
+  s.periodic = {true, true, true};
+  DualTimeOptions o;
+  o.dt = 0.05;
+  o.max_inner = 60;
+  o.relative_tolerance = 1e-10;
+  o.absolute_tolerance = 1e-12;
+  std::vector<FlowField> results;
+  for (bool moving : {true, false}) {
+    FreeStream fs = free_stream(0.5, 200.0);
+    fs.velocity = Vec3(1.0, 0.2, 0.0);
+    if (!moving) fs.velocity -= v;
+    fs.primitive.segment<3>(kU) = fs.velocity;
+    test::IsentropicVortex vortex{fs, 0.5};
+    vortex.lx = vortex.ly = 2.0;
+    auto g = test::split_box(s, 1);
+    FlowField q0(*g, fs.primitive);
+    q0.set_from_function(*g, [&](const Vec3& x) { return vortex(x, 0.0); });
+    FlowRun run = make_run(std::move(g), fs, &q0, o);
+    const NodeMap map = translation_motion(v);
+    for (int n = 0; n < 6; ++n) ASSERT_TRUE(run.solver->advance(moving ? &map : nullptr).converged);
+    FlowField q = run.solver->solution();
+    if (!moving)  // fixed-grid velocities into the frame of the moving grid's observer
+      for (auto& f : q.blocks())
+        for (std::ptrdiff_t c = 0; c < static_cast<std::ptrdiff_t>(f.layout().size()); ++c)
+          cell_q(f, c).segment<3>(kU) += v;
+    results.push_back(q);
+    if (results.size() == 2) {
+      FreeStream ref = free_stream(0.5, 200.0);
+      const double d = test::max_difference(*run.grid, results[0], results[1], test::free_stream_scale(ref));
+      // inner tolerance 1e-10 relative on R*: the states agree to ~1e-10 (measured ~1e-14: the
+      // ADI path is frame-invariant too)
+      EXPECT_TRUE(fsi::testing::report_at_most("translating grid vs relative free stream",
+                                               "max relative |dQ|", d, 1e-9));
+    }
+  }
+}
+
+TEST(DualTime, RedoOfAStepAndRestartReproduceTheCommittedPath) {
+  const FreeStream fs = free_stream(0.3, 100.0);
+  BoxSpec s = distorted_spec(4);
+  DualTimeOptions o;
+  o.dt = 0.05;
+  o.max_inner = 10;
+  const auto init = [&](const MultiblockGrid& g) {
+    FlowField q(g, fs.primitive);
+    q.set_from_function(g, [&](const Vec3& x) { return wavy_state(fs, x); });
+    return q;
+  };
+  const NodeMap a = bubble_deformation(0.05), b = bubble_deformation(-0.03);
+  auto g1 = test::split_box(s, 1);
+  const FlowField q1 = init(*g1);
+  FlowRun direct = make_run(std::move(g1), fs, &q1, o);
+  auto g2 = test::split_box(s, 1);
+  const FlowField q2 = init(*g2);
+  FlowRun redo = make_run(std::move(g2), fs, &q2, o);
+  for (int n = 0; n < 3; ++n) {
+    direct.solver->set_trial_grid(b);
+    direct.solver->iterate();
+    direct.solver->commit();
+    // the coupling's path: a first guess of the grid, then the corrected one
+    redo.solver->set_trial_grid(a);
+    redo.solver->iterate();
+    redo.solver->set_trial_grid(b);
+    redo.solver->restart_trial();
+    redo.solver->iterate();
+    redo.solver->commit();
+  }
+  const Vec5 sc = test::free_stream_scale(fs);
+  // bit for bit: the committed levels were not touched by the discarded trial
+  EXPECT_EQ(test::max_difference(*direct.grid, direct.solver->solution(), redo.solver->solution(), sc), 0.0);
+  EXPECT_EQ(test::max_difference(*direct.grid, direct.solver->previous(), redo.solver->previous(), sc), 0.0);
+  // restart: a new solver restored from the state continues identically
+  const DualTimeState st = direct.solver->state();
+  for (int n = 0; n < 2; ++n) direct.solver->advance(&b);
+  auto g3 = test::split_box(s, 1);
+  const FlowField q3 = init(*g3);
+  FlowRun restarted = make_run(std::move(g3), fs, &q3, o);
+  restarted.solver->restore(st);
+  for (int n = 0; n < 2; ++n) restarted.solver->advance(&b);
+  EXPECT_EQ(restarted.solver->step(), 5);
+  EXPECT_EQ(test::max_difference(*direct.grid, direct.solver->solution(), restarted.solver->solution(), sc),
+            0.0);
+}
+
+TEST(DualTime, UnconvergedStepIsReportedNotSilentlyAccepted) {
+  const FreeStream fs = free_stream(0.3, 100.0);
+  DualTimeOptions o;
+  o.dt = 0.05;
+  o.max_inner = 1;
+  o.relative_tolerance = 1e-12;
+  o.absolute_tolerance = 0.0;
+  auto g = test::split_box(distorted_spec(4), 1);
+  FlowField q0(*g, fs.primitive);
+  q0.set_from_function(*g, [&](const Vec3& x) { return wavy_state(fs, x); });
+  FlowRun run = make_run(std::move(g), fs, &q0, o);
+  const StepReport rep = run.solver->iterate();
+  EXPECT_FALSE(rep.converged);
+  EXPECT_EQ(rep.inner_iterations, 1);
+  EXPECT_GT(rep.drop(), 1e-12);  // how far it got
+  o.fail_on_unconverged = true;
+  auto g2 = test::split_box(distorted_spec(4), 1);
+  FlowRun strict = make_run(std::move(g2), fs, &q0, o);
+  try {
+    strict.solver->iterate();
+    FAIL() << "no error";
+  } catch (const fsi::NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("not converged after 1 inner iterations"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(DualTime, BadInputIsNamed) {
+  const FreeStream fs = free_stream(0.3, 100.0);
+  const auto expect_input_error = [&](DualTimeOptions o, const std::string& key) {
+    try {
+      make_run(test::split_box(distorted_spec(2), 1), fs, nullptr, o);
+      FAIL() << "no error for " << key;
+    } catch (const fsi::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  DualTimeOptions o;
+  o.dt = 0.0;
+  expect_input_error(o, "dt = 0");
+  o.dt = -0.1;
+  expect_input_error(o, "dt = -0.1");
+  o.dt = 0.1;
+  o.max_inner = 0;
+  expect_input_error(o, "max_inner = 0");
+  o.max_inner = 5;
+  o.relative_tolerance = 1.5;
+  expect_input_error(o, "relative_tolerance");
+  // a motion that inverts a cell: named block, cell and step; the solver keeps its state
+  o = DualTimeOptions{};
+  o.dt = 0.1;
+  FlowRun run = make_run(test::split_box(distorted_spec(4), 2), fs, nullptr, o);
+  run.solver->advance();
+  const NodeMap squash = [](const Vec3& x, double) {
+    return Vec3(x.x() > 0.6 ? 1.2 - x.x() : x.x(), x.y(), x.z());
+  };
+  try {
+    run.solver->set_trial_grid(squash);
+    FAIL() << "no error";
+  } catch (const fsi::NumericalError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("step 2"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("block 'box1'"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("cell ("), std::string::npos) << msg;
+  }
+  EXPECT_TRUE(run.solver->iterate().converged);  // still usable on the grid at rest
+}

@@ -68,10 +68,13 @@ struct IsentropicVortex {
   double strength = 1.0;
   /// Periodic box of lengths (lx, ly) centred at the origin: the image nearest to x is used.
   double lx = 0.0, ly = 0.0;
+  /// U∞ of the strength (1 = |u∞| in the scaling of flow_conditions.hpp); kept fixed when
+  /// the same vortex is seen from a moving frame.
+  double speed = 1.0;
 
   Vec5 operator()(const Vec3& x, double t) const {
     const double gm1 = fs.gas.gamma - 1.0;
-    const double u = fs.velocity.norm();
+    const double u = speed;
     Vec3 c = centre + fs.velocity * t;
     double dx = x.x() - c.x(), dy = x.y() - c.y();
     if (lx > 0.0) dx -= lx * std::round(dx / lx);
