@@ -14,3 +14,5 @@ fsi_add_benchmark(bench_model SOURCES bench_model.cpp LIBS fsi_structure)
 fsi_add_benchmark(bench_shell_dynamics SOURCES bench_shell_dynamics.cpp LIBS fsi_structure fsi_io)
 # fluid floor: residual, ADI update, pseudo-time iteration
 fsi_add_benchmark(bench_fluid SOURCES bench_fluid.cpp LIBS fsi_fluid)
+# fluid floor: dual time stepping on a deforming grid (step, grid-motion refresh)
+fsi_add_benchmark(bench_dual_time SOURCES bench_dual_time.cpp LIBS fsi_fluid)

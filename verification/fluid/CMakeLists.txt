@@ -55,3 +55,8 @@ fsi_add_test(test_grid_motion SOURCES test_grid_motion.cpp
              LABELS verification TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_dual_time SOURCES test_dual_time.cpp
              LABELS verification TIMEOUT 120 LIBS fsi_fluid)
+fsi_add_test(test_dual_time_order SOURCES test_dual_time_order.cpp
+             LABELS verification TIMEOUT 180 LIBS fsi_fluid)
+fsi_add_test(test_adi SOURCES test_adi.cpp LABELS verification TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_local_time_step SOURCES test_local_time_step.cpp
+             LABELS unit TIMEOUT 60 LIBS fsi_fluid)

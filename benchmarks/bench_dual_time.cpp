@@ -1,0 +1,127 @@
+// Dual time stepping: one physical step with a fixed count of 10 inner AF-ADI
+// iterations on a deforming n³ box (64³ = 262 144 cells), and the grid-motion /
+// metric refresh of a step alone (swept volumes, GCL face fluxes, metrics, gradient
+// weights, face speeds, wall velocities: DualTimeSolver::set_trial_grid). Viscous
+// (Re = 1e4), M = 0.1, Weiss-Smith preconditioning, far field on every face, the
+// smooth deformation x = X + A sin(2πt) sin(πX) sin(πY) sin(πZ)(1, 0.7, 0.5).
+// Arguments {n, threads}. Counters: ns_per_cell_inner (a step's time / (cells · 10)),
+// ns_per_cell (per step), bytes_per_cell (heap held by grid, solver and fields).
+#include <benchmark/benchmark.h>
+#include <malloc.h>
+#include <omp.h>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include "core/log.hpp"
+#include "fluid/dual_time.hpp"
+#include "fluid/flow_conditions.hpp"
+#include "fluid/grid_generators.hpp"
+
+using namespace fsi::fluid;
+using fsi::Vec3;
+
+namespace {
+
+constexpr int kInner = 10;
+
+std::size_t heap_in_use() {
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;
+}
+
+struct Problem {
+  std::unique_ptr<MultiblockGrid> grid;
+  FreeStream fs;
+  std::unique_ptr<BoundaryConditions> bcs;
+  std::unique_ptr<Residual> residual;
+  std::unique_ptr<DualTimeSolver> solver;
+  NodeMap motion;
+  double cells = 0.0;
+  std::size_t bytes = 0;
+
+  explicit Problem(int n) {
+    const std::size_t heap0 = heap_in_use();
+    FlowConditions fc;
+    fc.mach = 0.1;
+    fc.reynolds = 1.0e4;
+    fs = make_free_stream(fc);
+    BoxSpec b;
+    b.ni = b.nj = b.nk = n;
+    b.distortion = 0.05;
+    grid = std::make_unique<MultiblockGrid>(cartesian_box(b));
+    bcs = std::make_unique<BoundaryConditions>(*grid, fs);
+    SpatialOptions so;
+    so.set_preconditioning(true);
+    residual = std::make_unique<Residual>(*grid, fs.gas, so);
+    DualTimeOptions o;
+    o.dt = 0.01;
+    o.max_inner = kInner;
+    o.relative_tolerance = 1e-300;  // never met: exactly kInner iterations per step
+    o.absolute_tolerance = 0.0;
+    o.cfl = 5.0;
+    o.cfl_start = 5.0;
+    FlowField q(*grid, fs.primitive);
+    solver = std::make_unique<DualTimeSolver>(*grid, *residual, *bcs, q, o);
+    motion = [](const Vec3& x, double t) -> Vec3 {
+      const double pi = std::numbers::pi;
+      const double s =
+          0.02 * std::sin(2 * pi * t) * std::sin(pi * x.x()) * std::sin(pi * x.y()) * std::sin(pi * x.z());
+      return x + s * Vec3(1.0, 0.7, 0.5);
+    };
+    cells = static_cast<double>(grid->cell_count());
+    bytes = heap_in_use() - heap0;
+  }
+};
+
+Problem& problem(int n) {
+  static std::vector<std::pair<int, std::unique_ptr<Problem>>> cache;
+  for (auto& [size, p] : cache)
+    if (size == n) return *p;
+  cache.emplace_back(n, std::make_unique<Problem>(n));
+  return *cache.back().second;
+}
+
+void counters(benchmark::State& state, const Problem& p, double inner) {
+  state.counters["ns_per_cell"] = benchmark::Counter(
+      p.cells * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_cell_inner"] = benchmark::Counter(
+      p.cells * inner * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["cells"] = p.cells;
+  state.counters["bytes_per_cell"] = static_cast<double>(p.bytes) / p.cells;
+  state.counters["threads"] = static_cast<double>(state.range(1));
+}
+
+// One physical step: grid to t_{n+1}, 10 inner iterations, commit.
+void BM_DualTimeStep(benchmark::State& state) {
+  Problem& p = problem(static_cast<int>(state.range(0)));
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  fsi::log::set_level(fsi::log::Level::error);  // the per-step lines and "not converged" warnings
+  for (auto _ : state) {
+    p.solver->advance(&p.motion);
+    benchmark::ClobberMemory();
+  }
+  counters(state, p, kInner);
+}
+
+// The grid-motion / GCL / metric refresh of one step alone (same step redone).
+void BM_GridMotionRefresh(benchmark::State& state) {
+  Problem& p = problem(static_cast<int>(state.range(0)));
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    p.solver->set_trial_grid(p.motion);
+    benchmark::ClobberMemory();
+  }
+  counters(state, p, 1.0);
+}
+
+void sizes(benchmark::internal::Benchmark* b) {
+  for (int t : {1, 2}) b->Args({64, t});
+  b->ArgNames({"n", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+}
+
+}  // namespace
+
+BENCHMARK(BM_DualTimeStep)->Apply(sizes);
+BENCHMARK(BM_GridMotionRefresh)->Apply(sizes);

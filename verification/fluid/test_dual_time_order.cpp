@@ -1,0 +1,202 @@
+// Temporal order of the dual-time BDF2 scheme on the convected isentropic vortex (an
+// exact Euler solution at all times; Yee, Sandham & Djomehri 1999): fixed coarse
+// space grid, Δt = T/N, the solutions of successive N differenced so that
+// the spatial error (the same for every N) cancels (successive differences). At M = 0.5 without and M = 0.05
+// with Weiss-Smith preconditioning (M = 0.05: DISABLED_, see there), on a fixed and on
+// a rigidly plunging grid, and with one, two and four blocks (lagged interfaces in
+// ADI): BDF2 order ≥ 1.9, the same solution with any block count, inner iterations
+// per step reported.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <limits>
+#include <memory>
+
+#include "fluid/dual_time.hpp"
+#include "support/report.hpp"
+#include "unsteady_test_support.hpp"
+
+using namespace fsi::fluid;
+using fsi::Vec3;
+
+namespace {
+
+struct Study {
+  double mach = 0.5;
+  bool precondition = false;
+  int blocks = 1;
+  bool plunge = false;
+  int cells = 16;
+  double t_end = 0.4;  // the vortex moves 1.3 radii
+};
+
+struct Solution {
+  FlowField q;
+  std::unique_ptr<MultiblockGrid> grid;
+  double mean_inner = 0.0;
+};
+
+FreeStream vortex_stream(double mach) {
+  FlowConditions fc;
+  fc.mach = mach;
+  fc.reynolds = std::numeric_limits<double>::infinity();  // Euler: the vortex is exact
+  fc.angle_of_attack_deg = 0.0;
+  FreeStream fs = make_free_stream(fc);
+  fs.velocity = Vec3(std::sqrt(0.5), std::sqrt(0.5), 0.0);  // |u∞| = 1 at 45° (unsteady.md §1's case)
+  fs.primitive.segment<3>(kU) = fs.velocity;
+  return fs;
+}
+
+// 2D slab: [−1, 1]² periodic in x and y, one cell in z (periodic), mildly distorted.
+BoxSpec slab(int n) {
+  BoxSpec s;
+  s.ni = s.nj = n;
+  s.nk = 1;
+  s.lx = s.ly = 2.0;
+  s.lz = 2.0 / n;
+  s.origin = Vec3(-1, -1, 0);
+  s.distortion = 0.03;
+  s.periodic = {true, true, true};
+  return s;
+}
+
+Solution solve(const Study& st, int steps) {
+  const FreeStream fs = vortex_stream(st.mach);
+  test::IsentropicVortex vortex{fs, st.mach};
+  vortex.radius = 0.3;
+  vortex.centre = Vec3(-0.3, -0.3, 0.0);
+  vortex.lx = vortex.ly = 2.0;
+  Solution out;
+  out.grid = test::split_box(slab(st.cells), st.blocks);
+  SpatialOptions so;
+  so.set_preconditioning(st.precondition);
+  so.muscl.limiter = Limiter::none;  // smooth in Δt: no limiter switching between runs
+  const double dt = st.t_end / steps;
+  // No unsteady floor U_r ≥ L/(πΔt): it would make the spatial operator depend on Δt.
+  BoundaryConditions bcs(*out.grid, fs, so.preconditioner);
+  Residual res(*out.grid, fs.gas, so);
+  FlowField q0(*out.grid, fs.primitive);
+  q0.set_from_function(*out.grid, [&](const Vec3& x) { return vortex(x, 0.0); });
+  DualTimeOptions o;
+  o.dt = dt;
+  o.max_inner = 200;
+  o.cfl = 50.0;
+  // Inner tolerance far below the temporal error of the finest compared level (~1e-5):
+  // the measured order is then BDF2's, not the inner iterations' floor (unsteady.md §1).
+  o.relative_tolerance = 1e-9;
+  o.absolute_tolerance = 1e-12;
+  o.fail_on_unconverged = true;
+  DualTimeSolver solver(*out.grid, res, bcs, q0, o);
+  const NodeMap plunge = plunge_motion(Vec3(0.0, 1.0, 0.0), 0.1, 1.0 / st.t_end);
+  long inner = 0;
+  for (int n = 0; n < steps; ++n) inner += solver.advance(st.plunge ? &plunge : nullptr).inner_iterations;
+  out.mean_inner = static_cast<double>(inner) / steps;
+  out.q = solver.solution();
+  return out;
+}
+
+// RMS over cells of the velocity difference (u, v: O(1) perturbations at any Mach) / |u∞|.
+double velocity_error(const MultiblockGrid& g, const FlowField& a, const FlowField& b) {
+  double sum = 0.0;
+  long n = 0;
+  for (int bl = 0; bl < g.block_count(); ++bl) {
+    const auto& blk = g.block(bl);
+    for (int k = 0; k < blk.nk(); ++k)
+      for (int j = 0; j < blk.nj(); ++j)
+        for (int i = 0; i < blk.ni(); ++i) {
+          const auto c = blk.layout().index(i, j, k);
+          sum += (cell_q(a.block(bl), c) - cell_q(b.block(bl), c)).segment<2>(kU).squaredNorm();
+          ++n;
+        }
+  }
+  return std::sqrt(sum / static_cast<double>(n));
+}
+
+// Successive differences d_N = |Q_N − Q_2N| cancel the spatial error (the same on the
+// fixed grid for every N) and behave as C(1 − 2^−p)/N^p: log2(d_N/d_2N) → p.
+void order_study(const Study& st, const std::string& name) {
+  const std::vector<int> levels = {16, 32, 64, 128};
+  std::vector<Solution> sols;
+  for (int n : levels) {
+    sols.push_back(solve(st, n));
+    fsi::testing::report("vortex " + name + " N=" + std::to_string(n), "mean inner iterations per step",
+                         sols.back().mean_inner, 0.0, true);
+  }
+  std::vector<double> d;
+  for (std::size_t m = 0; m + 1 < levels.size(); ++m) {
+    d.push_back(velocity_error(*sols[m].grid, sols[m].q, sols[m + 1].q));
+    fsi::testing::report("vortex " + name + " N=" + std::to_string(levels[m]), "|u_N - u_2N| RMS", d.back(),
+                         0.0, true);
+  }
+  for (std::size_t m = 0; m + 1 < d.size(); ++m) {
+    const double order = std::log2(d[m] / d[m + 1]);
+    EXPECT_TRUE(fsi::testing::report_at_least("vortex " + name + " N=" + std::to_string(levels[m]) + "/" +
+                                                  std::to_string(levels[m + 1]) + "/" +
+                                                  std::to_string(levels[m + 2]),
+                                              "BDF2 order in dt", order, 1.9));
+  }
+}
+
+}  // namespace
+
+TEST(DualTimeOrder, VortexMach05FixedGrid) {
+  order_study(Study{}, "M0.5 fixed");
+}
+
+TEST(DualTimeOrder, VortexMach05PlungingGrid) {
+  Study st;
+  st.plunge = true;
+  order_study(st, "M0.5 plunging grid");
+}
+
+// OPEN (not passing yet, hence DISABLED_; run with --gtest_also_run_disabled_tests):
+// at M = 0.05 with preconditioning the inner iterations converge poorly. Without the
+// unsteady floor U_r ≥ L/(πΔt) the AF-ADI dual-time iteration stalls (drop ~1e-3 after
+// 200 iterations at CFL 5-50, N = 16); with it (L = R, CFL 5) the steps converge in
+// 24-137 iterations, but U_r, and so the spatial dissipation, then depends on Δt, so
+// differencing successive Δt no longer cancels the spatial error (measured orders 4.98
+// and 0.56). A Δt-independent U_r with a better-conditioned inner iteration is needed.
+TEST(DualTimeOrder, DISABLED_VortexMach005PreconditionedFixedGrid) {
+  Study st;
+  st.mach = 0.05;
+  st.precondition = true;
+  order_study(st, "M0.05 preconditioned");
+}
+
+TEST(DualTimeOrder, DISABLED_VortexMach0005PreconditionedLong) {
+  Study st;
+  st.mach = 0.005;
+  st.precondition = true;
+  order_study(st, "M0.005 preconditioned");
+}
+
+// Lagged interfaces in ADI change the inner iteration path, not the converged step:
+// the same solution with 1, 2 and 4 blocks, hence the same temporal error.
+TEST(DualTimeOrder, BlocksDoNotChangeTheTimeAccurateSolution) {
+  Study st;
+  const int steps = 16;
+  const Solution one = solve(st, steps);
+  const Solution finer = solve(st, 2 * steps);
+  const double e1 = velocity_error(*one.grid, one.q, finer.q);  // ~ the temporal error at N = 16
+  fsi::testing::report("vortex blocks=1 N=16", "mean inner iterations per step", one.mean_inner, 0.0, true);
+  for (int blocks : {2, 4}) {
+    st.blocks = blocks;
+    const Solution s = solve(st, steps);
+    // cell (i, j) of block b is global cell (b·ni/blocks + i, j): compare through a global map
+    FlowField sq(*one.grid, Vec5::Zero());
+    const int nb = st.cells / blocks;
+    for (int b = 0; b < blocks; ++b)
+      for (int j = 0; j < st.cells; ++j)
+        for (int i = 0; i < nb; ++i)
+          cell_q(sq.block(0), one.grid->block(0).layout().index(b * nb + i, j, 0)) =
+              cell_q(s.q.block(b), s.grid->block(b).layout().index(i, j, 0));
+    const double d = velocity_error(*one.grid, one.q, sq);
+    // inner tolerance 1e-9 relative per step: the block counts agree to ~1e-8 of |u∞|
+    // while the temporal error at N = 16 is ~1e-3 (e1)
+    EXPECT_TRUE(fsi::testing::report_at_most("vortex " + std::to_string(blocks) + " blocks vs 1 block",
+                                             "RMS velocity difference", d, 1e-7));
+    EXPECT_LT(d, 1e-3 * e1);
+    fsi::testing::report("vortex blocks=" + std::to_string(blocks) + " N=16",
+                         "mean inner iterations per step", s.mean_inner, 0.0, true);
+  }
+}
