@@ -107,8 +107,10 @@ void DualTimeSolver::store_committed_sums() {
 void DualTimeSolver::refresh_geometry(bool metrics_changed) {
   const bool moving = motion_.moving();
   if (metrics_changed && (moving || geometry_moved_)) residual_.update_geometry();
-  residual_.set_face_speeds(moving ? motion_.face_speeds()
-                                   : std::vector<std::array<std::vector<double>, 3>>{});
+  if (moving)
+    residual_.set_face_speeds(motion_.face_speeds());
+  else if (residual_.moving())
+    residual_.set_face_speeds({});
   const auto& patches = grid_.patches();
   for (int p = 0; p < static_cast<int>(patches.size()); ++p) {
     if (patches[static_cast<std::size_t>(p)].connection >= 0) continue;

@@ -124,9 +124,10 @@ GridMotion::GridMotion(MultiblockGrid& grid) : grid_(grid) {
       fm.swept_new[d].assign(blk.layout().size(), 0.0);
       fm.swept_old[d].assign(blk.layout().size(), 0.0);
       fm.volume_flux[d].assign(blk.layout().size(), 0.0);
-      fm.speed[d].assign(blk.layout().size(), 0.0);
     }
     faces_.push_back(std::move(fm));
+    speeds_.emplace_back();
+    for (auto& v : speeds_.back()) v.assign(blk.layout().size(), 0.0);
   }
   nodes_nm1_ = nodes_n_ = nodes_np1_ = reference_;
   vol_nm1_ = vol_n_;
@@ -217,7 +218,7 @@ void GridMotion::compute_face_motion(double dt, BdfOrder order) {
     for (std::size_t d = 0; d < 3; ++d) {
       const auto& sv = blk.face_vectors(static_cast<int>(d));
       auto& flux = fm.volume_flux[d];
-      auto& speed = fm.speed[d];
+      auto& speed = speeds_[static_cast<std::size_t>(b)][d];
       for (std::size_t q = 0; q < flux.size(); ++q) {
         flux[q] = (c.a2 * fm.swept_new[d][q] - c.a0 * fm.swept_old[d][q]) / dt;
         const double area = sv[q].norm();
@@ -267,13 +268,6 @@ std::vector<std::vector<Vec3>> GridMotion::nodes_from_map(const NodeMap& map, do
   return out;
 }
 
-std::vector<std::array<std::vector<double>, 3>> GridMotion::face_speeds() const {
-  std::vector<std::array<std::vector<double>, 3>> out;
-  out.reserve(faces_.size());
-  for (const auto& fm : faces_) out.push_back(fm.speed);
-  return out;
-}
-
 std::vector<Vec3> GridMotion::patch_face_velocities(const BoundaryPatch& patch) const {
   const auto& blk = grid_.block(patch.block);
   const int d = face_direction(patch.face);
@@ -283,7 +277,6 @@ std::vector<Vec3> GridMotion::patch_face_velocities(const BoundaryPatch& patch) 
   const auto& x2 = nodes_np1_[static_cast<std::size_t>(patch.block)];
   const auto& x1 = nodes_n_[static_cast<std::size_t>(patch.block)];
   const auto& x0 = nodes_nm1_[static_cast<std::size_t>(patch.block)];
-  const auto& fm = faces_[static_cast<std::size_t>(patch.block)];
   std::vector<Vec3> out;
   out.reserve(static_cast<std::size_t>(patch.range.size(0) * patch.range.size(1)));
   for (int t1 = patch.range.lo[1]; t1 < patch.range.hi[1]; ++t1)
@@ -300,7 +293,8 @@ std::vector<Vec3> GridMotion::patch_face_velocities(const BoundaryPatch& patch) 
       const double area = s.norm();
       if (area > 0.0) {  // normal component from the GCL: v·n̂ = w_f exactly
         const Vec3 n = s / area;
-        v += (fm.speed[static_cast<std::size_t>(d)][slot] - v.dot(n)) * n;
+        v += (speeds_[static_cast<std::size_t>(patch.block)][static_cast<std::size_t>(d)][slot] - v.dot(n)) *
+             n;
       }
       out.push_back(v);
     }

@@ -63,7 +63,6 @@ struct FaceMotion {
   std::array<std::vector<double>, 3> swept_new;    ///< δV_f from x^n to x^{n+1}
   std::array<std::vector<double>, 3> swept_old;    ///< δV_f from x^{n−1} to x^n
   std::array<std::vector<double>, 3> volume_flux;  ///< (w|S|)_f of the step (GCL-consistent)
-  std::array<std::vector<double>, 3> speed;        ///< w_f = (w|S|)_f / |S_f^{n+1}| (0 on zero-area faces)
 };
 
 class GridMotion {
@@ -110,7 +109,7 @@ class GridMotion {
   /// Face data of block b for the current trial.
   const FaceMotion& faces(int b) const { return faces_.at(static_cast<std::size_t>(b)); }
   /// Face normal speeds of all blocks (Residual::set_face_speeds takes this).
-  std::vector<std::array<std::vector<double>, 3>> face_speeds() const;
+  const std::vector<std::array<std::vector<double>, 3>>& face_speeds() const { return speeds_; }
   /// v_f of the cell faces of a boundary patch, index (t0 − lo0) + n0 (t1 − lo1) over
   /// the patch range (BoundaryConditions::set_face_velocities takes this).
   std::vector<Vec3> patch_face_velocities(const BoundaryPatch& patch) const;
@@ -127,6 +126,7 @@ class GridMotion {
   std::vector<std::vector<Vec3>> reference_, nodes_nm1_, nodes_n_, nodes_np1_;
   std::vector<std::vector<double>> vol_n_, vol_nm1_;
   std::vector<FaceMotion> faces_;
+  std::vector<std::array<std::vector<double>, 3>> speeds_;  // FaceMotion::speed of every block
   double dt_ = 1.0;
   BdfOrder order_ = BdfOrder::bdf1;
   int steps_ = 0;

@@ -49,7 +49,7 @@ void Residual::update_geometry() {
   sample_source();
 }
 
-void Residual::set_face_speeds(std::vector<std::array<std::vector<double>, 3>> speeds) {
+void Residual::set_face_speeds(const std::vector<std::array<std::vector<double>, 3>>& speeds) {
   if (!speeds.empty()) {
     if (speeds.size() != static_cast<std::size_t>(grid_.block_count()))
       throw InputError(fmt::format("Residual::set_face_speeds: {} blocks given, the grid has {}",
@@ -60,13 +60,15 @@ void Residual::set_face_speeds(std::vector<std::array<std::vector<double>, 3>> s
           throw InputError(fmt::format("Residual::set_face_speeds: block '{}' needs {} face slots, got {}",
                                        grid_.block(b).name(), grid_.block(b).layout().size(), v.size()));
   }
-  face_speed_ = std::move(speeds);
+  face_speed_ = speeds;  // element-wise assignment: reuses the storage of the last call
 }
 
 void Residual::build_gradient_weights() {
-  grad_weights_.clear();
-  for (const auto& blk : grid_.blocks()) {
-    std::array<std::vector<double>, 3> w;
+  // In place (a moving grid refreshes them every step: no reallocation after the first).
+  grad_weights_.resize(grid_.blocks().size());
+  for (std::size_t bi = 0; bi < grid_.blocks().size(); ++bi) {
+    const auto& blk = grid_.blocks()[bi];
+    auto& w = grad_weights_[bi];
     if (viscous()) {
       const auto& lay = blk.layout();
       const auto n = lay.counts();
@@ -110,7 +112,6 @@ void Residual::build_gradient_weights() {
             }
       }
     }
-    grad_weights_.push_back(std::move(w));
   }
 }
 

@@ -48,7 +48,7 @@ class Residual {
   /// Normal grid speed w_f of every face (per block, direction, slot of the block
   /// layout; GridMotion::face_speeds): the fluxes become relative to the moving faces
   /// (roe.hpp, gas.hpp). Empty: a grid at rest. Throws InputError on a size mismatch.
-  void set_face_speeds(std::vector<std::array<std::vector<double>, 3>> speeds);
+  void set_face_speeds(const std::vector<std::array<std::vector<double>, 3>>& speeds);
   /// w_f of the direction-d face slot c of block b (0 on a grid at rest).
   double face_speed(int block, int d, std::ptrdiff_t c) const {
     return face_speed_.empty() ? 0.0

@@ -152,9 +152,10 @@ void expect_freestream(const std::string& name, const FreestreamResult& r, bool 
                                            r.deviation, 1e-12));
   // Without the GCL the error is the relative volume rate, ΔV/V per step: many orders
   // larger. (Rigid motion changes no volume, so there the GCL terms vanish identically.)
-  if (check_gcl_off)
+  if (check_gcl_off) {
     EXPECT_TRUE(
         fsi::testing::report_at_least("GCL off " + name, "max relative R (static volumes)", r.gcl_off, 1e-4));
+  }
 }
 
 }  // namespace
