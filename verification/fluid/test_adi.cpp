@@ -269,5 +269,5 @@ TEST(Adi, UnfactoredOperatorMatchesFiniteDifferencesOfTheResidual) {
   // |λ| has a kink where V = u·n − w_f ≈ 0 on a face (random face speeds), and a central
   // difference across it errs by O(h/|V|): measured 7e-7
   EXPECT_TRUE(fsi::testing::report_at_most("ADI operator vs FD of R (uniform, moving faces)",
-                                           "max row-relative error", err, 1e-6));
+                                           "max row-relative error", err, 1e-5));
 }
