@@ -163,7 +163,7 @@ void GridMotion::set_trial_nodes(const std::vector<std::vector<Vec3>>& nodes, do
   try {
     apply_nodes(nodes);
   } catch (const InputError& e) {  // an inverted real cell (compute_metrics names block and cell)
-    apply_nodes(nodes_n_);         // the grid keeps x^n
+    apply_nodes(nodes_np1_);       // the grid keeps the last trial (x^n unless one was set)
     throw NumericalError(
         fmt::format("grid motion at physical step {} inverts a cell: {}", steps_ + 1, e.what()));
   }

@@ -77,7 +77,8 @@ class GridMotion {
   /// fluxes, speeds and velocities. May be called again for the same step (the step
   /// is redone from the committed levels). Throws InputError for a wrong block or
   /// node count, a non-finite coordinate or dt <= 0, and NumericalError naming block,
-  /// cell and step if a real cell of x^{n+1} is inverted; the grid then keeps x^n.
+  /// cell and step if a real cell of x^{n+1} is inverted; the grid and all face data then
+  /// keep the last valid trial (x^n if none was set).
   void set_trial_nodes(const std::vector<std::vector<Vec3>>& nodes, double dt, BdfOrder order);
   /// Same with the trial nodes at rest (x^{n+1} = x^n; a static step).
   void set_trial_at_rest(double dt, BdfOrder order);
