@@ -23,6 +23,8 @@ add_library(fsi_fluid STATIC
   adi.cpp
   explicit_rk.cpp
   steady_solver.cpp
+  # surface loads on wall patches
+  surface_loads.cpp
   # case driver
   fluid_case.cpp
 )

@@ -53,6 +53,11 @@ class Residual {
 
   /// U_r per cell (1 variable) from the last update.
   const std::vector<Field>& reference_velocity() const { return ur_; }
+  /// Face fluxes (F − F_v)·S of the last evaluate(), S towards increasing index:
+  /// 5 values per direction-d face slot of block b (the surface loads read the wall faces).
+  const Field& face_flux(int block, int d) const {
+    return flux_[static_cast<std::size_t>(block)][static_cast<std::size_t>(d)];
+  }
   /// Face U_r: the larger of the two adjacent real cells' values.
   double face_reference_velocity(int block, std::ptrdiff_t left, std::ptrdiff_t right) const;
 

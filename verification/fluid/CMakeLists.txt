@@ -49,3 +49,5 @@ fsi_add_test(test_steady_solver SOURCES test_steady_solver.cpp
              LABELS verification TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_boundary_conditions SOURCES test_boundary_conditions.cpp
              LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_surface_loads SOURCES test_surface_loads.cpp
+             LABELS verification TIMEOUT 60 LIBS fsi_fluid)
