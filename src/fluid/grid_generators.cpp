@@ -212,4 +212,36 @@ MultiblockGrid bump_channel(const BumpChannelSpec& s) {
   return g;
 }
 
+// -------------------------------------------------------- cylinder O-grid ----
+
+MultiblockGrid cylinder_o_grid(const CylinderOGridSpec& s) {
+  check_counts("cylinder O-grid", {{"nj", s.nj}});
+  if (s.ni < 4) throw InputError(fmt::format("cylinder O-grid: ni = {} must be >= 4", s.ni));
+  check_positive("cylinder O-grid",
+                 {{"radius", s.radius}, {"farfield_radius", s.farfield_radius}, {"depth", s.depth}});
+  if (!(s.farfield_radius >= 60.0 * s.radius))
+    throw InputError(fmt::format("cylinder O-grid: farfield_radius = {} must be >= 30 diameters = {}",
+                                 s.farfield_radius, 60.0 * s.radius));
+  const std::vector<double> dr = geometric_distribution(s.nj, s.farfield_radius - s.radius, s.first_height);
+  std::vector<Vec3> nodes;
+  nodes.reserve(static_cast<std::size_t>(s.ni + 1) * static_cast<std::size_t>(s.nj + 1) * 2);
+  for (int k = 0; k <= 1; ++k)
+    for (int j = 0; j <= s.nj; ++j) {
+      const double r = s.radius + dr[static_cast<std::size_t>(j)];
+      for (int i = 0; i <= s.ni; ++i) {
+        // The last node line repeats the first exactly (cos 2π, sin 2π are not exact).
+        const double theta = 2.0 * kPi * static_cast<double>(i == s.ni ? 0 : i) / s.ni;
+        nodes.emplace_back(r * std::cos(theta), -r * std::sin(theta), s.depth * k);
+      }
+    }
+  MultiblockGrid g;
+  g.add_block(StructuredBlock(s.name, s.ni, s.nj, 1, nodes));
+  g.add_boundary(0, Face::j_min, "wall", "cylinder");
+  g.add_boundary(0, Face::j_max, "farfield", "farfield");
+  add_side_faces(g, "symmetry", s.depth);
+  g.connect(0, Face::i_min, {}, 0, Face::i_max, {}, "cut");
+  g.finalize();
+  return g;
+}
+
 }  // namespace fsi::fluid

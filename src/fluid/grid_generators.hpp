@@ -2,8 +2,9 @@
 // Grid generators for the verification cases of the fluid solver (seed §2.1):
 // a Cartesian box (optionally distorted or jittered, for metric and
 // freestream tests and manufactured solutions), a flat plate with wall
-// clustering (Blasius) and a channel with a smooth bump on the lower wall
-// (low-Mach inviscid case). Each returns a finalized single-block grid with
+// clustering (Blasius), a channel with a smooth bump on the lower wall
+// (low-Mach inviscid case) and an O-grid around a circular cylinder (unsteady
+// laminar shedding). Each returns a finalized single-block grid with
 // its boundary patches set.
 
 #include <array>
@@ -79,6 +80,28 @@ struct BumpChannelSpec {
 double bump_wall_height(const BumpChannelSpec& spec, double x);
 /// Nodes: x uniform, y = y_w(x) + (H − y_w(x)) η_j (vertical grid lines).
 MultiblockGrid bump_channel(const BumpChannelSpec& spec);
+
+struct CylinderOGridSpec {
+  std::string name = "cylinder";
+  double radius = 0.5;  ///< cylinder radius R (D = 2R)
+  double farfield_radius =
+      30.0;  ///< outer radius, >= 30 D (so that the far-field condition sits in near-free-stream flow)
+  double first_height =
+      0.01;            ///< radial height of the first cell at the wall (geometric stretching outwards)
+  double depth = 1.0;  ///< span of the one-cell-thick slab (z)
+  int ni = 128;        ///< cells around
+  int nj = 96;         ///< cells radially
+};
+
+/// O-grid around a circular cylinder on the z axis, one cell thick in k (2D slab):
+/// node (i, j, k) at r_j (cos θ_i, −sin θ_i, k·depth) with θ_i = 2π i/ni (i runs
+/// clockwise so that (i, j, k) is right-handed), r_j from geometric_distribution.
+/// Patches: j_min wall "cylinder", j_max farfield "farfield", k faces symmetry
+/// "side_min"/"side_max"; the cut at θ = 0 (behind the cylinder, x > 0) joins i_min to
+/// i_max of the same block (an interface, as a C-grid's wake cut). Throws InputError
+/// for ni < 4, nj < 1, R <= 0, depth <= 0, farfield_radius < 30 D or a first cell
+/// height outside (0, farfield_radius − R).
+MultiblockGrid cylinder_o_grid(const CylinderOGridSpec& spec);
 
 /// One-sided tanh stretching on [0, 1] clustered at 0: s(η) = 1 − tanh(β(1−η))/tanh(β); β ≤ 1e-6 gives η.
 double tanh_cluster(double eta, double beta);

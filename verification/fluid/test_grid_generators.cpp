@@ -147,4 +147,85 @@ TEST(GridGenerators, GeometricDistribution) {
   EXPECT_THROW(geometric_distribution(10, 1.0, 2.0), InputError);
 }
 
+// Cylinder O-grid: every cell closed (outward face vectors sum to zero) with a positive
+// volume, the cut at θ = 0 matched node for node, the first cell height as asked, and the
+// annulus area and wall perimeter converging to π(R_o² − R²) and 2πR at second order in
+// 1/ni: the grid is the annulus between two inscribed ni-gons, whose area is
+// (ni/2) r² sin(2π/ni) = πr²(1 − (2π/ni)²/6 + ...) exactly (independent of nj).
+TEST(GridGenerators, CylinderOGridClosedCellsAndSecondOrderArea) {
+  std::vector<double> area_err, perimeter_err;
+  const std::vector<int> levels{32, 64, 128};
+  for (int ni : levels) {
+    CylinderOGridSpec s;
+    s.ni = ni;
+    s.nj = ni / 2;
+    s.radius = 0.5;
+    s.farfield_radius = 30.0;
+    s.first_height = 0.02;
+    s.depth = 0.25;
+    const auto g = cylinder_o_grid(s);
+    const auto& b = g.block(0);
+    ASSERT_EQ(g.connections().size(), 1u);
+    // The cut's nodes are the same doubles (the last node line repeats the first).
+    EXPECT_EQ(g.connections()[0].max_mismatch, 0.0);
+    EXPECT_NEAR(b.node(0, 1, 0).x() - b.node(0, 0, 0).x(), s.first_height, 1e-14);
+    double worst_closure = 0.0, min_volume = 1e300;
+    for (int j = 0; j < b.nj(); ++j)
+      for (int i = 0; i < b.ni(); ++i) {
+        Vec3 sum = Vec3::Zero();
+        double smax = 0.0;
+        for (int d = 0; d < 3; ++d) {
+          std::array<int, 3> hi{i, j, 0};
+          hi[static_cast<std::size_t>(d)] += 1;
+          sum += b.face_vector(d, hi[0], hi[1], hi[2]) - b.face_vector(d, i, j, 0);
+          smax = std::max(smax, b.face_vector(d, i, j, 0).norm());
+        }
+        worst_closure = std::max(worst_closure, sum.norm() / smax);
+        min_volume = std::min(min_volume, b.volume(i, j, 0));
+      }
+    // Six face vectors of size ≤ smax: round-off a few eps of smax.
+    EXPECT_LT(worst_closure, 64 * kEps) << "ni = " << ni;
+    EXPECT_GT(min_volume, 0.0);
+    const double exact = kPi * (s.farfield_radius * s.farfield_radius - s.radius * s.radius);
+    area_err.push_back(std::abs(total_volume(b) / s.depth - exact) / exact);
+    double perimeter = 0.0;
+    for (int i = 0; i < b.ni(); ++i) perimeter += b.face_vector(1, i, 0, 0).norm() / s.depth;
+    perimeter_err.push_back(std::abs(perimeter - 2 * kPi * s.radius) / (2 * kPi * s.radius));
+    // The polygon formula itself: the generator's area equals it to round-off of the sum.
+    const double polygon =
+        0.5 * ni * std::sin(2 * kPi / ni) * (s.farfield_radius * s.farfield_radius - s.radius * s.radius);
+    EXPECT_NEAR(total_volume(b) / s.depth, polygon, 1e-12 * polygon);
+  }
+  for (std::size_t l = 1; l < levels.size(); ++l) {
+    // Leading error (2π/ni)²/6, next term O(ni⁻⁴): the order is 2 to ~1e-3 at ni ≥ 32.
+    const double area_order = std::log2(area_err[l - 1] / area_err[l]);
+    const double perimeter_order = std::log2(perimeter_err[l - 1] / perimeter_err[l]);
+    EXPECT_TRUE(
+        fsi::testing::report_at_least("cylinder O-grid annulus area", "order in 1/ni", area_order, 1.99));
+    EXPECT_TRUE(fsi::testing::report_at_least("cylinder O-grid wall perimeter", "order in 1/ni",
+                                              perimeter_order, 1.99));
+  }
+  // Patches by name and type.
+  const auto g = cylinder_o_grid(CylinderOGridSpec{});
+  ASSERT_NE(find_patch(g, "cylinder"), nullptr);
+  EXPECT_EQ(find_patch(g, "cylinder")->type, "wall");
+  EXPECT_EQ(find_patch(g, "farfield")->type, "farfield");
+  EXPECT_EQ(find_patch(g, "side_min")->type, "symmetry");
+}
+
+TEST(GridGenerators, CylinderOGridRejectsBadSizes) {
+  CylinderOGridSpec s;
+  s.farfield_radius = 10.0;  // 10 diameters: too close
+  EXPECT_THROW(cylinder_o_grid(s), InputError);
+  s = CylinderOGridSpec{};
+  s.ni = 3;
+  EXPECT_THROW(cylinder_o_grid(s), InputError);
+  s = CylinderOGridSpec{};
+  s.first_height = 0.0;
+  EXPECT_THROW(cylinder_o_grid(s), InputError);
+  s = CylinderOGridSpec{};
+  s.radius = -1.0;
+  EXPECT_THROW(cylinder_o_grid(s), InputError);
+}
+
 }  // namespace
