@@ -26,6 +26,7 @@ add_library(fsi_fluid STATIC
   # surface loads on wall patches
   surface_loads.cpp
   # case driver
+  fluid_case_input.cpp
   fluid_case.cpp
 )
 target_include_directories(fsi_fluid PUBLIC ${PROJECT_SOURCE_DIR}/src)

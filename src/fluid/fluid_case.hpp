@@ -1,12 +1,9 @@
 #pragma once
 // The "fluid_steady" case: a steady preconditioned Navier-Stokes solution on a
-// structured multi-block grid (seed §2.1), from a case file. Keys:
-//   [flow]     mach, reynolds, prandtl, gamma, reference_length, alpha, beta (deg)
-//   [grid]     generator = box | bump_channel | flat_plate | plot3d, with sizes;
-//              plot3d: file plus [[grid.patch]] (block, face, type, name) and
-//              [[grid.interface]] (block_a, face_a, block_b, face_b)
-//   [[bc]]     per patch name: isothermal, temperature, pressure (outflow)
-//   [numerics] preconditioning, kappa, limiter, entropy_fix, scheme, cfl, cfl_start, cfl_ramp, rk_stages
+// structured multi-block grid (seed §2.1), from a case file. Keys: [flow], [grid],
+// [[bc]] and the spatial [numerics] shared with fluid_unsteady (fluid_case_input.hpp),
+// and its own
+//   [numerics] scheme, cfl, cfl_start, cfl_ramp, rk_stages
 //   [solver]   max_iterations, residual_drop
 //   [output]   vtk
 // Outputs: <name>.vtm + <name>_<b>.vts (p, velocity, T, rho, Mach, Cp, vorticity) and

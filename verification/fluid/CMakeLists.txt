@@ -41,6 +41,8 @@ foreach(_m IN ITEMS 05 005)
   set_tests_properties(test_mms_m${_m}_long PROPERTIES LABELS "verification;long" TIMEOUT 3600
                        ENVIRONMENT "OMP_NUM_THREADS=2;FSI_LONG_TESTS=1")
 endforeach()
+fsi_add_test(test_fluid_case_input SOURCES test_fluid_case_input.cpp
+             LABELS unit TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_fluid_case SOURCES test_fluid_case.cpp
              LABELS unit TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_low_mach SOURCES test_low_mach.cpp

@@ -1,0 +1,233 @@
+#include "fluid/fluid_case_input.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+#include "fluid/grid_generators.hpp"
+#include "fluid/plot3d.hpp"
+
+namespace fsi::fluid {
+
+namespace {
+constexpr long kMaxCells = 100000;  // per direction: bounds every allocation made from grid sizes
+}  // namespace
+
+void declare_fluid_input_keys(CaseSchema& s) {
+  s.add(real_key("flow.mach", "free-stream Mach number M", "", std::nullopt)).required();
+  s.add(real_key("flow.reynolds", "Reynolds number based on flow.reference_length", "", 1e4)).positive();
+  s.add(bool_key("flow.inviscid", "Euler equations (ignores flow.reynolds)", false));
+  s.add(real_key("flow.prandtl", "Prandtl number", "", 0.72)).positive();
+  s.add(real_key("flow.gamma", "ratio of specific heats", "", 1.4));
+  s.add(real_key("flow.reference_length", "length Re is based on, in grid units", "", 1.0)).positive();
+  s.add(real_key("flow.alpha", "angle of attack (rotation of x towards z)", "deg", 0.0));
+  s.add(real_key("flow.beta", "sideslip angle", "deg", 0.0));
+
+  s.add(string_key("grid.generator", "grid source", "box",
+                   {"box", "bump_channel", "flat_plate", "cylinder", "plot3d"}));
+  s.add(integer_key("grid.ni",
+                    "cells in i (box, bump_channel; flat_plate: along the plate; cylinder: around)", 16))
+      .range(1, kMaxCells);
+  s.add(integer_key("grid.nj", "cells in j (cylinder: radial)", 16)).range(1, kMaxCells);
+  s.add(integer_key("grid.nk", "cells in k (cylinder: always 1)", 1)).range(1, kMaxCells);
+  s.add(real_array_key("grid.lengths", "box edge lengths (x, y, z)", "", 3,
+                       std::vector<double>{1.0, 1.0, 1.0}));
+  s.add(real_key("grid.distortion", "box: smooth interior distortion amplitude", "", 0.0)).range(0.0, 0.2);
+  s.add(real_key("grid.bump_height", "bump_channel: bump height / channel height", "", 0.1)).range(0.0, 0.5);
+  s.add(real_key("grid.first_height",
+                 "flat_plate, cylinder: first cell height at the wall (flat_plate 0: tanh clustering)", "",
+                 0.0))
+      .non_negative();
+  s.add(real_key("grid.diameter", "cylinder: diameter D", "", 1.0)).positive();
+  s.add(real_key("grid.farfield_diameters", "cylinder: far-field radius / D", "", 30.0)).range(30.0, 1.0e4);
+  s.add(real_key("grid.depth", "cylinder: span of the one-cell slab / D", "", 0.1)).positive();
+  s.add(string_array_key(
+      "grid.box_patches", "box: patch types of i_min, i_max, j_min, j_max, k_min, k_max",
+      std::vector<std::string>{"farfield", "farfield", "farfield", "farfield", "farfield", "farfield"}));
+  s.add(string_key("grid.file", "plot3d: multi-block whole-grid file (relative to the case file)", ""));
+  s.add(table_array_key("grid.patch", "plot3d: boundary patch (whole block face)"));
+  s.add(integer_key("grid.patch[].block", "block index (0-based)", std::nullopt)).required();
+  s.add(string_key("grid.patch[].face", "i_min | i_max | j_min | j_max | k_min | k_max", std::nullopt))
+      .required();
+  s.add(string_key("grid.patch[].type", "wall | farfield | symmetry | inflow | outflow", std::nullopt))
+      .required();
+  s.add(string_key("grid.patch[].name", "label used by [[bc]]", ""));
+  s.add(table_array_key("grid.interface", "plot3d: one-to-one interface between two whole block faces"));
+  s.add(integer_key("grid.interface[].block_a", "first block", std::nullopt)).required();
+  s.add(string_key("grid.interface[].face_a", "face of the first block", std::nullopt)).required();
+  s.add(integer_key("grid.interface[].block_b", "second block", std::nullopt)).required();
+  s.add(string_key("grid.interface[].face_b", "face of the second block", std::nullopt)).required();
+
+  s.add(table_array_key("bc", "boundary-condition settings of the patches named `name`"));
+  s.add(string_key("bc[].name", "patch name", std::nullopt)).required();
+  s.add(bool_key("bc[].isothermal", "wall: isothermal (else adiabatic)", false));
+  s.add(real_key("bc[].temperature", "wall temperature / T_inf (isothermal)", "", 1.0)).positive();
+  s.add(real_key("bc[].pressure", "outflow static pressure / p_inf", "", 1.0)).positive();
+
+  s.add(bool_key("numerics.preconditioning", "Weiss-Smith low-Mach preconditioning", true));
+  s.add(real_key("numerics.preconditioning_floor", "reference velocity floor U_r >= value |u_inf|", "", 0.5))
+      .range(0.0, 1.0e3);
+  s.add(real_key("numerics.kappa", "MUSCL kappa", "", 1.0 / 3.0)).range(-1.0, 1.0);
+  s.add(real_key("numerics.limiter_k", "van Albada eps = (K h)^3: K", "", 1.0)).range(0.0, 1.0e3);
+  s.add(string_key("numerics.limiter", "MUSCL limiter", "van_albada", {"van_albada", "none", "first_order"}));
+  s.add(real_key("numerics.entropy_fix", "Harten entropy fix fraction on u' +- c'", "", 0.0)).range(0.0, 1.0);
+}
+
+namespace {
+
+MultiblockGrid make_grid_impl(const CaseFile& c) {
+  const std::string gen = c.string("grid.generator");
+  auto count = [&](const std::string& key) {
+    const long v = c.integer(key);
+    if (v < 1 || v > kMaxCells) c.fail(key, fmt::format("must be an integer in [1, {}]", kMaxCells));
+    return static_cast<int>(v);
+  };
+  if (gen == "box") {
+    BoxSpec b;
+    b.ni = count("grid.ni");
+    b.nj = count("grid.nj");
+    b.nk = count("grid.nk");
+    const auto l = c.reals("grid.lengths");
+    for (double v : l)
+      if (!(v > 0)) c.fail("grid.lengths", "every length must be > 0");
+    b.lx = l[0];
+    b.ly = l[1];
+    b.lz = l[2];
+    b.distortion = c.real("grid.distortion");
+    const auto types = c.strings("grid.box_patches");
+    if (types.size() != 6)
+      c.fail("grid.box_patches", "needs 6 entries (i_min, i_max, j_min, j_max, k_min, k_max)");
+    for (std::size_t f = 0; f < 6; ++f) {
+      try {
+        (void)bc_kind_from_patch_type(types[f]);
+      } catch (const InputError& e) {
+        c.fail("grid.box_patches", e.what());
+      }
+      b.patch_types[f] = types[f];
+    }
+    return cartesian_box(b);
+  }
+  if (gen == "bump_channel") {
+    BumpChannelSpec b;
+    b.ni = count("grid.ni");
+    b.nj = count("grid.nj");
+    b.nk = count("grid.nk");
+    b.bump_height = c.real("grid.bump_height") * b.height;
+    return bump_channel(b);
+  }
+  if (gen == "flat_plate") {
+    FlatPlateSpec p;
+    p.ni_plate = count("grid.ni");
+    p.ni_upstream = std::max(2, p.ni_plate / 4);
+    p.nj = count("grid.nj");
+    p.nk = count("grid.nk");
+    p.first_height = c.real("grid.first_height");
+    return flat_plate(p);
+  }
+  if (gen == "cylinder") {
+    CylinderOGridSpec o;
+    const double d = c.real("grid.diameter");
+    o.radius = 0.5 * d;
+    o.farfield_radius = c.real("grid.farfield_diameters") * d;
+    o.depth = c.real("grid.depth") * d;
+    o.ni = count("grid.ni");
+    o.nj = count("grid.nj");
+    if (o.ni < 4) c.fail("grid.ni", "the cylinder O-grid needs at least 4 cells around");
+    o.first_height = c.real("grid.first_height");
+    if (!(o.first_height > 0.0) || !(o.first_height < o.farfield_radius - o.radius))
+      c.fail("grid.first_height",
+             "the cylinder O-grid needs a first cell height in (0, far-field radius - D/2)");
+    return cylinder_o_grid(o);
+  }
+  // plot3d
+  c.require("grid.file", "grid.generator = \"plot3d\"");
+  MultiblockGrid g;
+  for (auto& b : structured_blocks(read_plot3d(c.path("grid.file")))) g.add_block(std::move(b));
+  const auto face_of = [&](const CaseNode& n, const std::string& key) {
+    try {
+      return parse_face(n.string(key));
+    } catch (const InputError& e) {
+      n.fail(key, e.what());
+    }
+  };
+  const auto block_of = [&](const CaseNode& n, const std::string& key) {
+    const long b = n.integer(key);
+    if (b < 0 || b >= g.block_count())
+      n.fail(key, fmt::format("the grid has blocks 0..{}", g.block_count() - 1));
+    return static_cast<int>(b);
+  };
+  for (const auto& p : c.tables("grid.patch")) {
+    const std::string type = p.string("type");
+    try {
+      const BcKind kind = bc_kind_from_patch_type(type);
+      if (kind == BcKind::connection) p.fail("type", "use [[grid.interface]] for interfaces");
+    } catch (const InputError& e) {
+      p.fail("type", e.what());
+    }
+    g.add_boundary(block_of(p, "block"), face_of(p, "face"), type, p.string("name"));
+  }
+  for (const auto& i : c.tables("grid.interface"))
+    g.connect(block_of(i, "block_a"), face_of(i, "face_a"), std::nullopt, block_of(i, "block_b"),
+              face_of(i, "face_b"), std::nullopt);
+  g.finalize();
+  return g;
+}
+
+}  // namespace
+
+MultiblockGrid read_grid(const CaseFile& c) {
+  return make_grid_impl(c);
+}
+
+FlowConditions read_flow_conditions(const CaseFile& c) {
+  FlowConditions fc;
+  fc.mach = c.real("flow.mach");
+  if (!(fc.mach > 0.0) || !std::isfinite(fc.mach))
+    c.fail("flow.mach", "must be > 0 (the solver is non-dimensionalised with M_inf)");
+  fc.reynolds =
+      c.boolean("flow.inviscid") ? std::numeric_limits<double>::infinity() : c.real("flow.reynolds");
+  fc.prandtl = c.real("flow.prandtl");
+  fc.gamma = c.real("flow.gamma");
+  fc.reference_length = c.real("flow.reference_length");
+  fc.angle_of_attack_deg = c.real("flow.alpha");
+  fc.sideslip_deg = c.real("flow.beta");
+  try {
+    (void)make_free_stream(fc);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: [flow]: {}", c.file().string(), e.what()));
+  }
+  return fc;
+}
+
+SpatialOptions read_spatial_options(const CaseFile& c) {
+  SpatialOptions o;
+  o.set_preconditioning(c.boolean("numerics.preconditioning"));
+  o.preconditioner.free_stream_fraction = c.real("numerics.preconditioning_floor");
+  o.muscl.kappa = c.real("numerics.kappa");
+  o.muscl.limiter_k = c.real("numerics.limiter_k");
+  const std::string lim = c.string("numerics.limiter");
+  o.muscl.limiter =
+      lim == "none" ? Limiter::none : (lim == "first_order" ? Limiter::first_order : Limiter::van_albada);
+  o.roe.entropy_fraction = c.real("numerics.entropy_fix");
+  return o;
+}
+
+void apply_bc_tables(const CaseFile& c, const MultiblockGrid& grid, const FreeStream& fs,
+                     BoundaryConditions& bcs) {
+  for (const auto& b : c.tables("bc")) {
+    const std::string name = b.string("name");
+    int p = -1;
+    for (int i = 0; i < static_cast<int>(grid.patches().size()); ++i)
+      if (grid.patches()[static_cast<std::size_t>(i)].name == name) p = i;
+    if (p < 0) b.fail("name", "no grid patch has this name");
+    PatchCondition pc = bcs.patch(p);
+    pc.isothermal = b.boolean("isothermal");
+    pc.wall_temperature = b.real("temperature") * fs.temperature;
+    pc.outflow_pressure = b.real("pressure") * fs.pressure;
+    bcs.set_by_name(name, pc);
+  }
+}
+
+}  // namespace fsi::fluid

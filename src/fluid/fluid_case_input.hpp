@@ -1,0 +1,35 @@
+#pragma once
+// Case-file input shared by the fluid case types (fluid_steady, fluid_unsteady):
+// the keys of [flow], [grid], [[bc]] and the spatial [numerics] are declared once
+// here and read into the solver's objects, with the checks and messages of
+// core/case_file (exit 2, naming file, key and value).
+//   [flow]     mach, reynolds, inviscid, prandtl, gamma, reference_length, alpha, beta (deg)
+//   [grid]     generator = box | bump_channel | flat_plate | cylinder | plot3d, with sizes;
+//              plot3d: file plus [[grid.patch]] (block, face, type, name) and
+//              [[grid.interface]] (block_a, face_a, block_b, face_b)
+//   [[bc]]     per patch name: isothermal, temperature, pressure (outflow)
+//   [numerics] preconditioning, preconditioning_floor, kappa, limiter, limiter_k, entropy_fix
+
+#include "core/case_file.hpp"
+#include "core/case_schema.hpp"
+#include "fluid/boundary_conditions.hpp"
+#include "fluid/flow_conditions.hpp"
+#include "fluid/multiblock_grid.hpp"
+#include "fluid/residual.hpp"
+
+namespace fsi::fluid {
+
+/// [flow], [grid], [[bc]] and the spatial-discretisation keys of [numerics].
+void declare_fluid_input_keys(CaseSchema& schema);
+
+/// [flow] → conditions (validated through make_free_stream; InputError naming the file).
+FlowConditions read_flow_conditions(const CaseFile& c);
+/// [grid] → a finalized grid (InputError naming the key).
+MultiblockGrid read_grid(const CaseFile& c);
+/// [numerics] preconditioning, MUSCL and Roe settings.
+SpatialOptions read_spatial_options(const CaseFile& c);
+/// Applies the [[bc]] tables to the patches they name (InputError for an unknown name).
+void apply_bc_tables(const CaseFile& c, const MultiblockGrid& grid, const FreeStream& fs,
+                     BoundaryConditions& bcs);
+
+}  // namespace fsi::fluid
