@@ -23,6 +23,8 @@ add_library(fsi_fluid STATIC
   adi.cpp
   explicit_rk.cpp
   steady_solver.cpp
+  grid_motion.cpp
+  dual_time.cpp
   # surface loads on wall patches
   surface_loads.cpp
   # case driver
