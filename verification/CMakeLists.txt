@@ -34,7 +34,7 @@ add_subdirectory(fluid)
 # validation tests that read the same files.
 foreach(case shell/rollup shell/cantilever_shear shell/scordelis_lo shell/pinched_cylinder
              shell/hemisphere_linear shell/strip_modes shell/strip_modes_tension
-             shell/cantilever_step_load fluid/bump_low_mach)
+             shell/cantilever_step_load fluid/bump_low_mach fluid/cylinder_quick)
   string(REPLACE "/" "_" test_name "case_${case}")
   add_test(NAME ${test_name}
            COMMAND fsi run ${PROJECT_SOURCE_DIR}/cases/${case}.toml -o ${PROJECT_BINARY_DIR}/cases_out/${case})

@@ -20,6 +20,7 @@ const std::vector<CaseType>& case_types() {
     t.push_back(shell_dynamic_case_type());
     t.push_back(shell_modal_case_type());
     t.push_back(fluid_steady_case_type());
+    t.push_back(fluid_unsteady_case_type());
     return t;
   }();
   return types;

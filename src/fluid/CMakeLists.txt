@@ -30,6 +30,7 @@ add_library(fsi_fluid STATIC
   # case driver
   fluid_case_input.cpp
   fluid_case.cpp
+  unsteady_case.cpp
 )
 target_include_directories(fsi_fluid PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fsi_fluid PUBLIC fsi_core fsi_io PRIVATE fsi_options)

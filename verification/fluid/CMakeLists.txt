@@ -57,3 +57,5 @@ fsi_add_test(test_surface_loads SOURCES test_surface_loads.cpp
 # Tests of the unsteady solver on moving and deforming grids.
 fsi_add_test(test_grid_motion SOURCES test_grid_motion.cpp
              LABELS verification TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_unsteady_case SOURCES test_unsteady_case.cpp
+             LABELS verification TIMEOUT 120 LIBS fsi_fluid)

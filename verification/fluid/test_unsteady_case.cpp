@@ -1,0 +1,192 @@
+// The fluid_unsteady case: restart bit for bit (2N steps = N + restart + N, identical
+// bytes), distinct checkpoint errors (missing, truncated, corrupt, other version, other
+// case), and the named errors of bad input (dt <= 0, zero inner iterations, a motion
+// that inverts a cell), with nothing written on an input error.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+#include "core/error.hpp"
+#include "fluid/unsteady_case.hpp"
+#include "io/checkpoint.hpp"
+
+using namespace fsi::fluid;
+namespace fs = std::filesystem;
+
+namespace {
+
+fsi::CaseSchema schema() {
+  fsi::CaseSchema s;
+  s.add(fsi::string_key("case.type", "", std::nullopt, {"fluid_unsteady"})).required();
+  s.add(fsi::string_key("case.name", "", "case"));
+  s.add(fsi::string_key("case.description", "", ""));
+  declare_fluid_unsteady_case(s);
+  return s;
+}
+
+// A coarse plunging cylinder: moving walls, loads, two time levels of the grid.
+std::string case_text(int steps, const std::string& extra = "", double mach = 0.1) {
+  return fmt::format(R"(
+[case]
+type = "fluid_unsteady"
+name = "cyl"
+[flow]
+mach = {}
+reynolds = 100.0
+[grid]
+generator = "cylinder"
+ni = 16
+nj = 10
+first_height = 0.05
+depth = 0.1
+[time]
+dt = 0.1
+steps = {}
+[inner]
+max_iterations = 4
+relative_tolerance = 1e-3
+[motion]
+type = "plunge"
+amplitude = 0.2
+frequency = 0.2
+direction = [0.0, 1.0, 0.0]
+[loads]
+reference_area = 0.1
+lift_direction = [0.0, 1.0, 0.0]
+[output]
+vtk = false
+{}
+)",
+                     mach, steps, extra);
+}
+
+UnsteadyCaseSummary run(const std::string& text, const fs::path& dir, bool restart = false) {
+  static const fsi::CaseSchema s = schema();
+  const auto c = fsi::CaseFile::parse(text, "cyl.toml", s);
+  fsi::io::OutputDir out(dir);
+  return run_fluid_unsteady_case(c, out, restart);
+}
+
+std::string bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void write_bytes(const fs::path& p, const std::string& b) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out << b;
+}
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("fsi_unsteady_case_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+fsi::io::CheckpointError::Kind restart_error(const fs::path& dir, const std::string& text) {
+  try {
+    run(text, dir, true);
+  } catch (const fsi::io::CheckpointError& e) {
+    return e.kind();
+  }
+  ADD_FAILURE() << "restart did not fail";
+  return fsi::io::CheckpointError::Kind::missing;
+}
+
+}  // namespace
+
+TEST(UnsteadyCase, RestartIsBitForBitAndBadCheckpointsAreDistinct) {
+  const fs::path a = fresh("a"), b = fresh("b");
+  const auto full = run(case_text(6), a);
+  EXPECT_EQ(full.steps, 6);
+  run(case_text(3), b);
+  const auto resumed = run(case_text(6), b, true);
+  EXPECT_EQ(resumed.steps, 6);
+  // Same committed state, grid levels and histories: identical files.
+  for (const char* f : {"cyl.checkpoint", "cyl_loads.csv", "cyl_steps.csv"}) {
+    const std::string x = bytes(a / f), y = bytes(b / f);
+    EXPECT_FALSE(x.empty()) << f;
+    EXPECT_TRUE(x == y) << f << " differs after N + restart + N";
+  }
+  // The loads history has one row per step (header + 6).
+  const std::string loads = bytes(a / "cyl_loads.csv");
+  EXPECT_EQ(std::count(loads.begin(), loads.end(), '\n'), 7);
+
+  using Kind = fsi::io::CheckpointError::Kind;
+  const fs::path ck = b / "cyl.checkpoint";
+  const std::string good = bytes(ck);
+  // Another case (other Mach number): other fingerprint.
+  EXPECT_EQ(restart_error(b, case_text(8, "", 0.2)), Kind::other_case);
+  write_bytes(ck, good.substr(0, good.size() / 2));
+  EXPECT_EQ(restart_error(b, case_text(8)), Kind::truncated);
+  std::string flipped = good;
+  flipped[flipped.size() / 2] ^= 0x20;
+  write_bytes(ck, flipped);
+  EXPECT_EQ(restart_error(b, case_text(8)), Kind::corrupt);
+  std::string version = good;
+  version[8] = static_cast<char>(version[8] + 1);  // the u32 version follows the 8-byte magic
+  write_bytes(ck, version);
+  EXPECT_EQ(restart_error(b, case_text(8)), Kind::other_version);
+  fs::remove(ck);
+  EXPECT_EQ(restart_error(b, case_text(8)), Kind::missing);
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(UnsteadyCase, BadInputIsNamedAndWritesNothing) {
+  const auto input_message = [](const std::string& text) {
+    const fs::path d = fresh("bad");
+    std::string m = "no error";
+    try {
+      run(text, d);
+    } catch (const fsi::InputError& e) {
+      m = e.what();
+    }
+    // Nothing committed into the output folder.
+    if (fs::exists(d))
+      for (const auto& e : fs::directory_iterator(d))
+        EXPECT_EQ(e.path().filename().string()[0], '.') << e.path();
+    fs::remove_all(d);
+    return m;
+  };
+  auto replaced = [](std::string t, const std::string& from, const std::string& to) {
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  const std::string base = case_text(2);
+  EXPECT_NE(input_message(replaced(base, "dt = 0.1", "dt = 0.0")).find("time.dt"), std::string::npos);
+  EXPECT_NE(input_message(replaced(base, "dt = 0.1", "dt = -1.0")).find("time.dt"), std::string::npos);
+  EXPECT_NE(
+      input_message(replaced(base, "max_iterations = 4", "max_iterations = 0")).find("inner.max_iterations"),
+      std::string::npos);
+  EXPECT_NE(input_message(replaced(base, "dt = 0.1", "dt = 0.1\nsteps_per_period = 10")).find("time.dt"),
+            std::string::npos);
+  const std::string no_motion = replaced(base, "type = \"plunge\"", "type = \"none\"");
+  EXPECT_NE(input_message(replaced(no_motion, "steps = 2", "periods = 2")).find("time.periods"),
+            std::string::npos);
+  EXPECT_NE(
+      input_message(replaced(base, "reference_area = 0.1", "reference_area = 0.1\npatches = [\"farfield\"]"))
+          .find("loads.patches"),
+      std::string::npos);
+  // A motion that inverts cells: a deformation bubble of 3x the grid extent folds the
+  // grid in the first step. A numerical error (exit 3) naming block, cell and step.
+  const fs::path d = fresh("fold");
+  std::string m;
+  try {
+    run(replaced(replaced(base, "type = \"plunge\"", "type = \"deformation\""), "amplitude = 0.2",
+                 "amplitude = 3.0"),
+        d);
+  } catch (const fsi::NumericalError& e) {
+    m = e.what();
+  }
+  EXPECT_NE(m.find("cell"), std::string::npos) << m;
+  EXPECT_NE(m.find("step"), std::string::npos) << m;
+  fs::remove_all(d);
+}
