@@ -397,11 +397,17 @@ UnsteadyCaseSummary run_fluid_unsteady_case(const CaseFile& c, io::OutputDir& ou
   while (solver.step() < time.steps) {
     if (motion.map) solver.set_trial_grid(*motion.map);
     const StepReport rep = solver.iterate();
+    // Residual drop over the equations that are not already at the absolute tolerance
+    // (an identically zero equation, e.g. w-momentum of a 2D slab, has a round-off
+    // "drop" that means nothing).
+    double drop = 0.0;
+    for (int e = 0; e < 5; ++e)
+      if (rep.first[e] > o.absolute_tolerance) drop = std::max(drop, rep.last[e] / rep.first[e]);
     summary.total_inner += rep.inner_iterations;
     if (!rep.converged) ++summary.unconverged;
     step_rows.push_back({static_cast<double>(rep.step), rep.time,
                          static_cast<double>(static_cast<int>(rep.order)),
-                         static_cast<double>(rep.inner_iterations), rep.converged ? 1.0 : 0.0, rep.drop(),
+                         static_cast<double>(rep.inner_iterations), rep.converged ? 1.0 : 0.0, drop,
                          rep.last[0], rep.last[1], rep.last[2], rep.last[3], rep.last[4]});
     if (loads) {
       // The wall-face fluxes of the converged iterate on the trial grid (moving faces).
@@ -427,15 +433,18 @@ UnsteadyCaseSummary run_fluid_unsteady_case(const CaseFile& c, io::OutputDir& ou
     }
     solver.commit();
     const int n = solver.step();
-    progress.update(n - first, rep.drop(),
+    progress.update(n - first, drop,
                     fmt::format("step {}/{}, inner {}", n, time.steps, rep.inner_iterations));
     if (write_vtk && vtk_every > 0 && n % vtk_every == 0) write_flow(n);
     if (ck_every > 0 && n % ck_every == 0 && n < time.steps)
       write_checkpoint(ck_file, fp, solver.state(), step_rows, load_rows, vtk_steps);
   }
   progress.finish();
-  if (write_vtk && (vtk_steps.empty() || vtk_steps.back() != solver.step())) write_flow(solver.step());
+  // The series of the checkpoint holds the regular (every N) outputs only, so that a run
+  // stopped at any step and restarted writes the same checkpoint as one that was not; the
+  // last step's flow is added to this run's .pvd if it is not a regular output.
   write_checkpoint(ck_file, fp, solver.state(), step_rows, load_rows, vtk_steps);
+  if (write_vtk && (vtk_steps.empty() || vtk_steps.back() != solver.step())) write_flow(solver.step());
 
   // ---- outputs (complete histories, also after a restart) ----
   {

@@ -16,7 +16,8 @@
 //   [initial] lift_velocity (initial state u_inf + value |u_inf| e_lift: an asymmetric start)
 //   [output] vtk, vtk_every, checkpoint_every
 // Outputs: <name>.pvd with <name>_<step>.vtm (flow as fluid_steady), <name>_steps.csv
-// (per step: inner iterations, convergence, residual drop and final L2 per equation),
+// (per step: inner iterations, convergence, largest residual drop last/first over the
+// equations above inner.absolute_tolerance, and the final L2 of R*/V per equation),
 // <name>_loads.csv (force, moment, power and coefficients of the [loads] patches),
 // a progress line with ETA (core/progress).
 //

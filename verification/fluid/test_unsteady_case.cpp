@@ -61,7 +61,8 @@ direction = [0.0, 1.0, 0.0]
 reference_area = 0.1
 lift_direction = [0.0, 1.0, 0.0]
 [output]
-vtk = false
+vtk = true
+vtk_every = 2
 {}
 )",
                      mach, steps, extra);
@@ -110,7 +111,7 @@ TEST(UnsteadyCase, RestartIsBitForBitAndBadCheckpointsAreDistinct) {
   const auto resumed = run(case_text(6), b, true);
   EXPECT_EQ(resumed.steps, 6);
   // Same committed state, grid levels and histories: identical files.
-  for (const char* f : {"cyl.checkpoint", "cyl_loads.csv", "cyl_steps.csv"}) {
+  for (const char* f : {"cyl.checkpoint", "cyl_loads.csv", "cyl_steps.csv", "cyl.pvd", "cyl_000006_0.vts"}) {
     const std::string x = bytes(a / f), y = bytes(b / f);
     EXPECT_FALSE(x.empty()) << f;
     EXPECT_TRUE(x == y) << f << " differs after N + restart + N";
