@@ -19,9 +19,10 @@
 //   from_fields    pressure and viscous stress functions sampled at the face centres
 //                  (analytic checks and externally computed fields).
 //
-// Power and efficiency (Anderson et al. 1998, J. Fluid Mech. 360:41-72, eq. 2.4-2.6;
-// used for plunging foils by Heathcote & Gursul 2007): input power is the rate of
-// work of the wall on the fluid, P = −Σ_f (t_f · v_f) A_f (v_f the wall velocity of
+// Power and efficiency (as for oscillating foils: Anderson, Streitlien, Barrett &
+// Triantafyllou 1998, J. Fluid Mech. 360:41-72; Heathcote & Gursul 2007, AIAA J.
+// 45(5):1066-1079): input power is the rate of work of the wall on the fluid,
+// P = −Σ_f (t_f · v_f) A_f (v_f the wall velocity of
 // face f), C_P = P/(½ρU³A), thrust C_T = −F·e_D/(½ρU²A), η = C_T/C_P.
 
 #include <functional>
