@@ -7,6 +7,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <vector>
 
 #include <filesystem>
 #include <fstream>
@@ -119,6 +123,28 @@ TEST(UnsteadyCase, RestartIsBitForBitAndBadCheckpointsAreDistinct) {
   // The loads history has one row per step (header + 6).
   const std::string loads = bytes(a / "cyl_loads.csv");
   EXPECT_EQ(std::count(loads.begin(), loads.end(), '\n'), 7);
+
+  // Power of the plunging wall: a rigid translation gives every wall face the same
+  // velocity, the BDF node velocity v = (3x^{n+1} − 4x^n + x^{n−1})/(2Δt) (BDF1 on the
+  // first step) of y(t) = z0 sin(2πft), so P = −F·v = −F_y v_y. The CSV holds 12
+  // significant digits: 1e-9 relative to |F||v|.
+  {
+    std::istringstream in(loads);
+    std::string line;
+    std::getline(in, line);
+    const double z0 = 0.2, f = 0.2, dt = 0.1;
+    const auto y = [&](int n) { return z0 * std::sin(2 * std::numbers::pi * f * n * dt); };
+    double worst = 0;
+    for (int n = 1; std::getline(in, line); ++n) {
+      std::vector<double> v;
+      std::stringstream ls(line);
+      for (std::string x; std::getline(ls, x, ',');) v.push_back(std::stod(x));
+      const double vy = n == 1 ? (y(1) - y(0)) / dt : (3 * y(n) - 4 * y(n - 1) + y(n - 2)) / (2 * dt);
+      const double scale = std::hypot(v[2], v[3]) * std::abs(vy);
+      worst = std::max(worst, std::abs(v[8] + v[3] * vy) / scale);
+    }
+    EXPECT_LT(worst, 1e-9);
+  }
 
   using Kind = fsi::io::CheckpointError::Kind;
   const fs::path ck = b / "cyl.checkpoint";
