@@ -25,8 +25,12 @@ add_library(fsi_fluid STATIC
   steady_solver.cpp
   grid_motion.cpp
   dual_time.cpp
+  # surface loads on wall patches
+  surface_loads.cpp
   # case driver
+  fluid_case_input.cpp
   fluid_case.cpp
+  unsteady_case.cpp
 )
 target_include_directories(fsi_fluid PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fsi_fluid PUBLIC fsi_core fsi_io PRIVATE fsi_options)

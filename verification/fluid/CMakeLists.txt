@@ -41,6 +41,8 @@ foreach(_m IN ITEMS 05 005)
   set_tests_properties(test_mms_m${_m}_long PROPERTIES LABELS "verification;long" TIMEOUT 3600
                        ENVIRONMENT "OMP_NUM_THREADS=2;FSI_LONG_TESTS=1")
 endforeach()
+fsi_add_test(test_fluid_case_input SOURCES test_fluid_case_input.cpp
+             LABELS unit TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_fluid_case SOURCES test_fluid_case.cpp
              LABELS unit TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_low_mach SOURCES test_low_mach.cpp
@@ -49,6 +51,8 @@ fsi_add_test(test_steady_solver SOURCES test_steady_solver.cpp
              LABELS verification TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_boundary_conditions SOURCES test_boundary_conditions.cpp
              LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_surface_loads SOURCES test_surface_loads.cpp
+             LABELS verification TIMEOUT 60 LIBS fsi_fluid)
 
 # Tests of the unsteady solver on moving and deforming grids.
 fsi_add_test(test_grid_motion SOURCES test_grid_motion.cpp
@@ -60,3 +64,5 @@ fsi_add_test(test_dual_time_order SOURCES test_dual_time_order.cpp
 fsi_add_test(test_adi SOURCES test_adi.cpp LABELS verification TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_local_time_step SOURCES test_local_time_step.cpp
              LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_unsteady_case SOURCES test_unsteady_case.cpp
+             LABELS verification TIMEOUT 120 LIBS fsi_fluid)
