@@ -1,0 +1,9 @@
+# Coupling floor: interface maps, RBF interpolation and grid deformation, and
+# the accelerators of the implicit coupling; above structure/ and fluid/, which
+# it composes, and independent of both for the interface units.
+add_library(fsi_coupling STATIC
+  # interpolation between unmatched meshes and the wing interface
+  rbf_interpolation.cpp
+)
+target_include_directories(fsi_coupling PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(fsi_coupling PUBLIC fsi_core PRIVATE fsi_options)
