@@ -4,6 +4,9 @@
 add_library(fsi_coupling STATIC
   # interpolation between unmatched meshes and the wing interface
   rbf_interpolation.cpp
+  # accelerators of the interface fixed point
+  acceleration.cpp
+  iqn_ils.cpp
 )
 target_include_directories(fsi_coupling PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fsi_coupling PUBLIC fsi_core PRIVATE fsi_options)

@@ -1,3 +1,5 @@
 # One test program per unit, mirroring src/coupling.
 fsi_add_test(test_rbf_interpolation SOURCES test_rbf_interpolation.cpp
              LABELS verification TIMEOUT 60 LIBS fsi_coupling)
+fsi_add_test(test_acceleration SOURCES test_acceleration.cpp LABELS unit TIMEOUT 60 LIBS fsi_coupling)
+fsi_add_test(test_iqn_ils SOURCES test_iqn_ils.cpp LABELS verification TIMEOUT 60 LIBS fsi_coupling)
