@@ -14,3 +14,5 @@ fsi_add_benchmark(bench_model SOURCES bench_model.cpp LIBS fsi_structure)
 fsi_add_benchmark(bench_shell_dynamics SOURCES bench_shell_dynamics.cpp LIBS fsi_structure fsi_io)
 # fluid floor: residual, ADI update, pseudo-time iteration
 fsi_add_benchmark(bench_fluid SOURCES bench_fluid.cpp LIBS fsi_fluid)
+# coupling floor: RBF grid deformation vs volume nodes and centres
+fsi_add_benchmark(bench_mesh_deformation SOURCES bench_mesh_deformation.cpp LIBS fsi_coupling)

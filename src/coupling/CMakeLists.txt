@@ -5,6 +5,7 @@ add_library(fsi_coupling STATIC
   # interpolation between unmatched meshes and the wing interface
   rbf_interpolation.cpp
   interface_map.cpp
+  mesh_deformation.cpp
   # accelerators of the interface fixed point
   acceleration.cpp
   iqn_ils.cpp
