@@ -88,7 +88,7 @@ VecX AitkenRelaxation::update(const VecX& x, const VecX&, const VecX& r, int k) 
   if (k > 0) {
     const VecX dr = r - previous_r_;
     const double denom = dr.squaredNorm();
-    // Küttler & Wall (2008) eq. 44; an unchanged residual (denominator 0) keeps ω.
+    // Küttler & Wall (2008), Aitken Δ² in vector form; an unchanged residual (denominator 0) keeps ω.
     if (denom > 0.0) omega_ = -omega_ * previous_r_.dot(dr) / denom;
   }
   previous_r_ = r;

@@ -16,7 +16,7 @@
 //   acc.end_step();
 //
 // Convergence (preCICE's absolute-or-relative measures, Uekermann 2016, thesis
-// TU München §4): ‖r‖ ≤ atol or ‖r‖ ≤ rtol ‖x̃‖ (2-norms); a zero tolerance
+// TU München): ‖r‖ ≤ atol or ‖r‖ ≤ rtol ‖x̃‖ (2-norms); a zero tolerance
 // disables that measure.
 
 #include <memory>
@@ -80,8 +80,8 @@ class ConstantRelaxation final : public Accelerator {
   double omega_;
 };
 
-/// Aitken's dynamic relaxation (Küttler & Wall 2008, Comput. Mech. 43:61,
-/// eq. 44): ω_k = −ω_{k−1} r_{k−1}ᵀ(r_k − r_{k−1}) / ‖r_k − r_{k−1}‖², and
+/// Aitken's dynamic relaxation (Küttler & Wall 2008, Comput. Mech. 43:61):
+/// ω_k = −ω_{k−1} r_{k−1}ᵀ(r_k − r_{k−1}) / ‖r_k − r_{k−1}‖², and
 /// x_{k+1} = x_k + ω_k r_k. The first factor of a step is the last factor of
 /// the previous step reset to sign(ω)·min(ω_max, |ω|); ω_max in the first step.
 class AitkenRelaxation final : public Accelerator {

@@ -1,6 +1,6 @@
 // Verification of coupling/acceleration: the convergence measures, constant
 // relaxation, and Aitken's factors on the scripted residual sequence whose
-// factors follow by hand from Küttler & Wall (2008) eq. 44.
+// factors follow by hand from Küttler & Wall (2008)'s update formula.
 #include "coupling/acceleration.hpp"
 
 #include <gtest/gtest.h>
@@ -54,7 +54,7 @@ TEST(ConstantRelaxation, StepIsOmegaTimesResidualAndFlagsConvergence) {
 
 TEST(AitkenRelaxation, FactorsOnTheScriptedSequence) {
   // x held at 10 while the solver returns 10.5, 10.2, 10.1: residuals
-  // r0 = 0.5, r1 = 0.2, r2 = 0.1. Eq. 44 in one dimension,
+  // r0 = 0.5, r1 = 0.2, r2 = 0.1. The update in one dimension,
   // ω_k = −ω_{k−1} r_{k−1}(r_k − r_{k−1})/(r_k − r_{k−1})², gives
   //   ω0 = ω_max,  ω1 = −ω0·0.5·(−0.3)/0.09 = (5/3) ω_max,
   //   ω2 = −ω1·0.2·(−0.1)/0.01 = 2 ω1 = (10/3) ω_max,
@@ -68,6 +68,7 @@ TEST(AitkenRelaxation, FactorsOnTheScriptedSequence) {
   for (int k = 0; k < 3; ++k) {
     const VecX next = a.accelerate(scalar(10.0), scalar(outputs[k]));
     worst = std::max(worst, std::abs(a.omega() - expected[k]) / expected[k]);
+    // x + ω r with |x| = 10: a few ulps of 10.
     EXPECT_NEAR(next(0), 10.0 + expected[k] * (outputs[k] - 10.0), 1e-14);
   }
   a.end_step();

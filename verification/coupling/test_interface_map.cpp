@@ -89,8 +89,9 @@ TEST(InterfaceMap, AttachesEachSurfaceNodeToItsClosestPlatePoint) {
     const Vec3& x = w.surface[i];
     // Closest point of the flat plate: clamp x, y to the plate; z = 0.
     const Vec3 expected(std::clamp(x.x(), 0.01, 0.09), x.y(), 0.0);
+    // Coordinates of O(0.1): a few ulps (ε·0.1 ≈ 2e-17) from the barycentric sums.
     EXPECT_LE((a.foot - expected).norm(), 1e-15) << i;
-    EXPECT_LE((a.foot + a.offset - x).norm(), 1e-16);
+    EXPECT_LE((a.foot + a.offset - x).norm(), 1e-16);  // p + (x − p) − x: one rounding of |x| ≤ 0.3
     EXPECT_NEAR(a.barycentric.sum(), 1.0, 4 * kEps);
     EXPECT_GE(a.barycentric.minCoeff(), -4 * kEps);
   }

@@ -197,12 +197,12 @@ TEST(RbfInterpolation, SmoothFieldConvergesWithCentreSpacing) {
                                     1.4,
                                     "C2 Wendland restricted to a plane: native space H^2.5(R^2), L-inf rate "
                                     "h^(2.5-1) = h^1.5 (Wendland 2005, "
-                                    "Scattered Data Approximation, thm. 11.23)"},
+                                    "Scattered Data Approximation, ch. 11)"},
                                    {{RbfKernel::thin_plate_spline, 1.0, true},
                                     0.9,
                                     "thin-plate spline in 2-D: Beppo-Levi space of order 2, L-inf rate "
                                     "h^(2-1) = h^1 (Duchon 1978; Wendland "
-                                    "thm. 11.13)"}};
+                                    "2005, ch. 11)"}};
   for (const Case& c : cases) {
     std::vector<double> errors;
     for (int n : {8, 16, 32}) errors.push_back(grid_error(n, c.options));
