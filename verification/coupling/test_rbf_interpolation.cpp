@@ -131,38 +131,55 @@ TEST(RbfInterpolation, FlatSetDropsTheDeadAxisAndReproducesInPlaneLinearFields) 
       1);
 }
 
-TEST(RbfInterpolation, ConservativeMapConservesForceAndMoment) {
+void check_conservation(const std::vector<Vec3>& src, const std::vector<Vec3>& dst,
+                        const std::string& label) {
   std::mt19937 g(14);
-  const std::vector<Vec3> src = random_points(45, g), dst = random_points(70, g);
   std::normal_distribution<double> nd(0.0, 1.0);
-  MatX f(70, 3);
-  for (Eigen::Index i = 0; i < 70; ++i) f.row(i) << nd(g), nd(g), nd(g);
+  const auto nt = static_cast<Eigen::Index>(dst.size());
+  MatX f(nt, 3);
+  for (Eigen::Index i = 0; i < nt; ++i) f.row(i) << nd(g), nd(g), nd(g);
   const Vec3 c(3.0, -2.0, 1.0);  // moments about an arbitrary point
   Vec3 force_t = Vec3::Zero(), moment_t = Vec3::Zero();
-  for (Eigen::Index i = 0; i < 70; ++i) {
+  double sum_f = 0.0, lever = 0.0;
+  for (Eigen::Index i = 0; i < nt; ++i) {
     force_t += f.row(i).transpose();
     moment_t += (dst[i] - c).cross(Vec3(f.row(i).transpose()));
+    sum_f += f.row(i).norm();
+    lever = std::max(lever, (dst[i] - c).norm());
   }
   for (const RbfOptions& o : kernels()) {
     const RbfInterpolation rbf(src, dst, o);
     const MatX fs = rbf.apply_transpose(f);
+    const double kappa = saddle_condition(src, o);
     // Hᵀ is the transpose of the explicit H (independent route through the solver).
-    EXPECT_LE((fs - rbf.matrix().transpose() * f).cwiseAbs().maxCoeff(),
-              10.0 * saddle_condition(src, o) * kEps * 10.0);
+    EXPECT_LE((fs - rbf.matrix().transpose() * f).cwiseAbs().maxCoeff(), 100.0 * kappa * kEps);
     Vec3 force_s = Vec3::Zero(), moment_s = Vec3::Zero();
-    for (Eigen::Index i = 0; i < 45; ++i) {
-      force_s += fs.row(i).transpose();
-      moment_s += (src[i] - c).cross(Vec3(fs.row(i).transpose()));
+    for (std::size_t i = 0; i < src.size(); ++i) {
+      force_s += fs.row(static_cast<Eigen::Index>(i)).transpose();
+      moment_s += (src[i] - c).cross(Vec3(fs.row(static_cast<Eigen::Index>(i)).transpose()));
     }
-    // Σ Hᵀf = fᵀ(H 1) and Σ x × Hᵀf = Σ (H x) × f: round-off of the reproduction
-    // above (κ ε), times Σ|f| ≈ 110 and the lever |x − c| ≈ 4.
-    const double bound = 10.0 * saddle_condition(src, o) * kEps * 110.0 * 4.0;
-    const std::string name = "rbf " + std::string(rbf_kernel_name(o.kernel)) + ": conservative map";
+    // Σ Hᵀf = fᵀ(H 1) and Σ x × Hᵀf = Σ (H x) × f: round-off of the
+    // reproduction of constants and linear fields (10 κ ε), times Σ|f| and the
+    // lever arm max |x − c|.
+    const double bound = 10.0 * kappa * kEps * sum_f * lever;
+    const std::string name =
+        "rbf " + std::string(rbf_kernel_name(o.kernel)) + ", " + label + ": conservative map";
     EXPECT_TRUE(fsi::testing::report_at_most(name + " conserves force", "|sum f_s - sum f_t|",
                                              (force_s - force_t).norm(), bound));
     EXPECT_TRUE(fsi::testing::report_at_most(name + " conserves moment", "|M_s - M_t|",
                                              (moment_s - moment_t).norm(), bound));
   }
+}
+
+TEST(RbfInterpolation, ConservativeMapConservesForceAndMoment) {
+  std::mt19937 g(15);
+  check_conservation(random_points(45, g), random_points(70, g), "3-D set");
+  // Flat set (a mid-plate): the moment is kept for forces applied in its plane,
+  // where H reproduces linear fields; forces off the plane need the offset
+  // moments of the interface map.
+  const Mat3 r = tilt();
+  const Vec3 o(0.2, -0.1, 0.4);
+  check_conservation(flat_points(45, g, r, o), flat_points(70, g, r, o), "flat tilted set");
 }
 
 // Max error of interpolating a smooth field from an (n+1)² grid on a flat plate
