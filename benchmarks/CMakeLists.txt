@@ -16,3 +16,5 @@ fsi_add_benchmark(bench_shell_dynamics SOURCES bench_shell_dynamics.cpp LIBS fsi
 fsi_add_benchmark(bench_fluid SOURCES bench_fluid.cpp LIBS fsi_fluid)
 # fluid floor: dual time stepping on a deforming grid (step, grid-motion refresh)
 fsi_add_benchmark(bench_dual_time SOURCES bench_dual_time.cpp LIBS fsi_fluid)
+# coupling floor: RBF grid deformation vs volume nodes and centres
+fsi_add_benchmark(bench_mesh_deformation SOURCES bench_mesh_deformation.cpp LIBS fsi_coupling)
