@@ -390,6 +390,26 @@ std::string convergence_table(const std::vector<PlateResult>& r) {
   for (const auto& p : r)
     t += fmt::format("| {} | {:.4f} | {:.4f} | {:.4f} |\n", p.name, p.profile_error[0], p.profile_error[1],
                      p.profile_error[2]);
+  t += "\n"
+       "## Why no order is asserted\n"
+       "\n"
+       "The observed orders above (C_f with U_e: 0.52, 0.90, 0.84; profile: 0.74, 0.68, 0.98) lie between "
+       "first and\n"
+       "second order. A gate on them (formerly ≥ 0.5) cannot tell a first-order from a second-order scheme: "
+       "the\n"
+       "leading-edge singularity of the Blasius layer (C_f ~ x^-1/2, felt downstream of the excluded x < "
+       "0.25), the\n"
+       "maximum norms and a grid family that is not geometrically similar (doubling n_j at half the first "
+       "cell lowers\n"
+       "the wall-normal stretching ratio 1.38 → 1.20 → 1.10) all lower the observed order by amounts that "
+       "cannot be\n"
+       "bounded. The test therefore asserts the values against Blasius and that every refinement reduces "
+       "both errors,\n"
+       "and reports the orders without a bound. The order of the discretisation is asserted where the "
+       "solution is\n"
+       "smooth: the manufactured-solution study (`verification/fluid/test_mms.cpp`) requires observed orders "
+       "≥ 1.9\n"
+       "(L2) and ≥ 1.8 (L∞) for the same viscous Roe/MUSCL residual with preconditioning.\n";
   return t;
 }
 
@@ -439,30 +459,46 @@ TEST(Blasius, FlatPlateMatchesBlasius) {
   std::printf("%s\n", table.c_str());
   // Values on the medium grid (40 x 32 cells, first cell 2e-4 = 0.018 δ99 at mid-plate).
   const PlateResult& m = r[1];
-  // 2% on C_f (the bound), over the middle of the plate: the leading-edge
-  // region (x < 0.25, where the grid cannot resolve the singularity) and the last
-  // quarter (the outflow boundary on the plate) are excluded.
+  // 2% on C_f over the middle of the plate: the discretisation error of this grid, measured
+  // as 1.5% with the local edge velocity (blasius_convergence.md; it halves with each
+  // refinement, so it is grid error, not model error), plus a third for the U∞-based
+  // figure's far-field offset (U_e = 1.007 U∞, 1.1% on C_f, which partly cancels it here:
+  // measured 0.8%). The leading-edge region (x < 0.25, where the grid cannot resolve the
+  // singularity) and the last quarter (the outflow boundary on the plate) are excluded.
   EXPECT_TRUE(fsi::testing::report_at_most("Blasius C_f medium grid", "max rel. error 0.25<=x<=0.75",
                                            m.cf_error, 0.02));
-  // 1% of U on u/U (the bound) at each of the three stations.
+  // 1% of U on u/U at each of the three stations: twice the discretisation error of this
+  // grid (measured 0.52% at worst, x = 0.3; it falls to 0.16% on the 160 x 128 grid, so it
+  // is grid error and the bound leaves room for its variation between compilers, not for
+  // a model error).
   for (std::size_t s = 0; s < kStations.size(); ++s)
     EXPECT_TRUE(fsi::testing::report_at_most(fmt::format("Blasius u/U medium grid x={}", kStations[s]),
                                              "max abs. error eta<=8", m.profile_error[s], 0.01));
-  // Grid convergence: each refinement must reduce both errors, at an observed order
-  // of at least 0.5 (error / 1.41 per halving). Design order 2, but this family is not
-  // geometrically similar (doubling nj at half the first cell lowers the stretching
-  // ratio, 1.38 -> 1.20 -> 1.10, so the outer cells shrink faster than 2x), the errors
-  // are maxima (L-inf) and the leading-edge singularity is felt downstream. C_f with the
-  // local U_e (the U∞-based error tends to the 1.1% edge-velocity offset, not to 0);
-  // measured C_f 0.52, 0.90, 0.84 and u/U 0.74, 0.68, 0.98 over the three refinements.
+  // Grid convergence: each refinement must reduce both errors (checked, and the observed
+  // orders reported), but no order is asserted here. The measured orders, C_f 0.52, 0.90,
+  // 0.84 and u/U 0.74, 0.68, 0.98 over the three refinements (blasius_convergence.md), lie
+  // between first and second order, and no bound on them could tell a first-order from a
+  // second-order scheme: the leading-edge singularity of the Blasius layer (C_f ~ x^-1/2,
+  // felt downstream), the maxima (L-inf) and a grid family that is not geometrically similar
+  // (doubling nj at half the first cell lowers the stretching ratio 1.38 -> 1.20 -> 1.10)
+  // all pull the observed order down by amounts we cannot bound. The order of the
+  // discretisation is shown where the solution is smooth: the manufactured-solution study
+  // (verification/fluid/test_mms.cpp) asserts observed orders >= 1.9 (L2) and 1.8 (L-inf)
+  // on the same viscous Roe/MUSCL residual with preconditioning. This test validates the
+  // values against Blasius and that refining the grid brings them closer.
   for (std::size_t l = 1; l < r.size(); ++l) {
     const std::string tag = fmt::format("Blasius {}->{}", r[l - 1].name, r[l].name);
-    EXPECT_TRUE(fsi::testing::report_at_least(tag, "observed order C_f (U_e)",
-                                              std::log2(r[l - 1].cf_edge_error / r[l].cf_edge_error), 0.5));
-    EXPECT_TRUE(fsi::testing::report_at_least(
-        tag, "observed order u/U", std::log2(r[l - 1].profile_error_max / r[l].profile_error_max), 0.5));
+    EXPECT_LT(r[l].cf_edge_error, r[l - 1].cf_edge_error) << tag << ": C_f error (U_e) did not fall";
+    EXPECT_LT(r[l].profile_error_max, r[l - 1].profile_error_max) << tag << ": u/U error did not fall";
+    fsi::testing::report(tag, "observed order C_f (U_e), not asserted",
+                         std::log2(r[l - 1].cf_edge_error / r[l].cf_edge_error), NAN, true);
+    fsi::testing::report(tag, "observed order u/U, not asserted",
+                         std::log2(r[l - 1].profile_error_max / r[l].profile_error_max), NAN, true);
   }
   if (full_study()) {
+    // The same bounds on the finer grids: there the U∞-based C_f error tends to the far-field
+    // offset (U_e = 1.007 U∞: measured 1.30% and 1.54%, while the U_e-based error falls to
+    // 0.44%), and the profile error falls (0.32%, 0.16%).
     for (std::size_t l = 2; l < r.size(); ++l) {
       EXPECT_TRUE(fsi::testing::report_at_most("Blasius C_f " + r[l].name + " grid",
                                                "max rel. error 0.25<=x<=0.75", r[l].cf_error, 0.02));

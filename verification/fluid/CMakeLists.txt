@@ -49,3 +49,5 @@ fsi_add_test(test_steady_solver SOURCES test_steady_solver.cpp
              LABELS verification TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_boundary_conditions SOURCES test_boundary_conditions.cpp
              LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+# Units that had no test of their own (issue 8, item 15).
+fsi_add_test(test_explicit_rk SOURCES test_explicit_rk.cpp LABELS unit TIMEOUT 60 LIBS fsi_fluid)
