@@ -28,3 +28,6 @@ fsi_add_test(test_cr_inertia SOURCES test_cr_inertia.cpp LABELS verification TIM
 fsi_add_test(test_shell_dynamics SOURCES test_shell_dynamics.cpp LABELS verification TIMEOUT 120 LIBS fsi_structure fsi_io)
 fsi_add_test(test_shell_modal SOURCES test_shell_modal.cpp LABELS verification TIMEOUT 120 LIBS fsi_structure fsi_io)
 fsi_add_test(test_dynamic_case SOURCES test_dynamic_case.cpp LABELS verification TIMEOUT 120 LIBS fsi_structure fsi_io)
+
+# Units that had no test of their own (issue 8, item 15).
+fsi_add_test(test_arc_length SOURCES test_arc_length.cpp LABELS verification TIMEOUT 60 LIBS fsi_structure)
