@@ -18,7 +18,8 @@ CsvWriter::CsvWriter(const std::filesystem::path& file, std::vector<std::string>
 void CsvWriter::row(const std::vector<double>& values) {
   if (values.size() != columns_)
     throw std::logic_error(fmt::format("CSV row of {} values for {} columns", values.size(), columns_));
-  for (std::size_t i = 0; i < values.size(); ++i) out_ << (i ? "," : "") << fmt::format("{:.12g}", values[i]);
+  // "{}": the shortest text that reads back as the same double (full precision, as promised).
+  for (std::size_t i = 0; i < values.size(); ++i) out_ << (i ? "," : "") << fmt::format("{}", values[i]);
   out_ << '\n';
   out_.flush();
 }

@@ -51,3 +51,5 @@ fsi_add_test(test_boundary_conditions SOURCES test_boundary_conditions.cpp
              LABELS unit TIMEOUT 60 LIBS fsi_fluid)
 # Units that had no test of their own (issue 8, item 15).
 fsi_add_test(test_explicit_rk SOURCES test_explicit_rk.cpp LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_flow_conditions SOURCES test_flow_conditions.cpp LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_flow_field SOURCES test_flow_field.cpp LABELS unit TIMEOUT 60 LIBS fsi_fluid)

@@ -1,0 +1,94 @@
+// OutputDir: all-or-nothing output. Files are written to <dir>/.incomplete and
+// moved into <dir> only by commit(); a run that does not commit leaves earlier
+// results untouched; leftovers of an earlier failed run are cleared; a folder
+// that cannot be created is an fsi::Error naming it.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/error.hpp"
+#include "io/output_dir.hpp"
+
+namespace fs = std::filesystem;
+using fsi::io::OutputDir;
+
+namespace {
+
+fs::path fresh(const std::string& tag) {
+  const fs::path d =
+      fs::temp_directory_path() / ("fsi_test_output_dir_" + std::to_string(::getpid()) + "_" + tag);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+TEST(OutputDir, CommitMovesStagedFilesAndReplacesEarlierResults) {
+  const fs::path d = fresh("commit");
+  std::ofstream(d / "a.csv") << "old";
+  {
+    OutputDir out(d);
+    const fs::path a = out.file("a.csv"), v = out.file("vtk/step_1.vtu");
+    EXPECT_EQ(a, d / ".incomplete" / "a.csv");
+    std::ofstream(a) << "new";
+    std::ofstream(v) << "field";
+    // Before the commit the earlier result is still there, unchanged.
+    EXPECT_EQ(read(d / "a.csv"), "old");
+    EXPECT_FALSE(fs::exists(d / "vtk" / "step_1.vtu"));
+    EXPECT_EQ(out.files().size(), 2u);
+    out.file("a.csv");  // asking again does not list it twice
+    EXPECT_EQ(out.files().size(), 2u);
+    out.commit();
+  }
+  EXPECT_EQ(read(d / "a.csv"), "new");
+  EXPECT_EQ(read(d / "vtk" / "step_1.vtu"), "field");
+  EXPECT_FALSE(fs::exists(d / ".incomplete"));
+  fs::remove_all(d);
+}
+
+TEST(OutputDir, WithoutCommitEarlierResultsAreUntouched) {
+  const fs::path d = fresh("nocommit");
+  std::ofstream(d / "a.csv") << "old";
+  {
+    OutputDir out(d);
+    std::ofstream(out.file("a.csv")) << "partial";
+  }  // the run failed: no commit
+  EXPECT_EQ(read(d / "a.csv"), "old");
+  EXPECT_EQ(read(d / ".incomplete" / "a.csv"), "partial");  // kept for inspection
+  {
+    // The next run starts from a clean staging area.
+    OutputDir out(d);
+    std::ofstream(out.file("b.csv")) << "b";
+    EXPECT_FALSE(fs::exists(d / ".incomplete" / "a.csv"));
+    out.commit();
+  }
+  EXPECT_EQ(read(d / "a.csv"), "old");
+  EXPECT_EQ(read(d / "b.csv"), "b");
+  fs::remove_all(d);
+}
+
+TEST(OutputDir, AFolderThatCannotBeCreatedIsAnError) {
+  const fs::path d = fresh("blocked");
+  std::ofstream(d / "plain_file") << "x";  // a file where a folder is needed
+  OutputDir out(d / "plain_file");
+  try {
+    out.file("a.csv");
+    ADD_FAILURE() << "no error";
+  } catch (const fsi::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("plain_file"), std::string::npos) << e.what();
+  }
+  fs::remove_all(d);
+}
