@@ -191,7 +191,7 @@ struct PlateResult {
 // C_f √Re_x / (2 f''(0)) at the plate cells in the middle, and u/U_e with the Blasius
 // f'(η) at the cells of the three stations (η = y √(U_e/(ν x)) ≤ kEtaProfileMax).
 struct PlateMeasure {
-  std::vector<double> cf_ratio;       // C_f √Re_x / (2 f''(0)), U∞-based (the measure)
+  std::vector<double> cf_ratio;       // C_f √Re_x / (2 f''(0)), U∞-based (the usual definition)
   std::vector<double> cf_edge_ratio;  // the same with the local edge velocity U_e for U∞
   std::array<std::vector<double>, 3> u, blasius;
   std::array<double, 3> station_x{};

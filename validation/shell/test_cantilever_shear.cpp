@@ -33,7 +33,7 @@ double at_level(const shellval::History& h, const std::string& col, double ratio
   return NAN;
 }
 
-TEST(CantileverShear, EveryTabulatedLevelWithinOnePercent) {
+TEST(CantileverShear, EveryTabulatedLevelWithinHalfAPercent) {
   const auto ref = reference();
   ASSERT_EQ(ref.size(), 11u);
   const auto run = shellval::run_case("cantilever_shear.toml");
@@ -48,23 +48,26 @@ TEST(CantileverShear, EveryTabulatedLevelWithinOnePercent) {
     const double w = at_level(run.history, "tip_uz", l.ratio);
     // The table gives 3 decimals: a value carries ±0.0005 of rounding, which is more than 1 %
     // of the smallest entry (−u = 0.026 at P/P_max = 0.05). An error counts as its excess over
-    // that rounding, relative to the entry; the bound is the task's 1 %.
+    // that rounding, relative to the entry. Bound 0.5 %: the converged −u lies 0.11 % above
+    // the table (16 x 1 and 32 x 1 agree to 4 digits, so this is the reference's offset) and
+    // w on 16 x 1 is 0.08 % above its Richardson limit (convergence_cantilever_shear.md);
+    // measured worst over the rows 0.13 %.
     const double eu = std::max(0.0, std::abs(u - l.u) - 0.0005) / l.u;
     const double ew = std::max(0.0, std::abs(w - l.w) - 0.0005) / l.w;
     table += fmt::format("| {} | {:.4f} | {} | {:+.2f} % | {:.4f} | {} | {:+.2f} % |\n", l.ratio, u, l.u,
                          100 * (u - l.u) / l.u, w, l.w, 100 * (w - l.w) / l.w);
     worst_u = std::max(worst_u, eu);
     worst_w = std::max(worst_w, ew);
-    EXPECT_LE(eu, 0.01) << "P/P_max = " << l.ratio << ": -u_tip = " << u << " vs " << l.u;
-    EXPECT_LE(ew, 0.01) << "P/P_max = " << l.ratio << ": w_tip = " << w << " vs " << l.w;
+    EXPECT_LE(eu, 0.005) << "P/P_max = " << l.ratio << ": -u_tip = " << u << " vs " << l.u;
+    EXPECT_LE(ew, 0.005) << "P/P_max = " << l.ratio << ": w_tip = " << w << " vs " << l.w;
   }
   table +=
       "\nErrors are plain relative differences; the test subtracts the table's rounding (0.0005) first.\n";
   shellval::write_table("sze2004_cantilever_shear_16x1.md", table);
   EXPECT_TRUE(fsi::testing::report_at_most("validation: cantilever end shear (Sze 2004), 16x1",
-                                           "max rel. error of -u_tip over the table", worst_u, 0.01));
+                                           "max rel. error of -u_tip over the table", worst_u, 0.005));
   EXPECT_TRUE(fsi::testing::report_at_most("validation: cantilever end shear (Sze 2004), 16x1",
-                                           "max rel. error of w_tip over the table", worst_w, 0.01));
+                                           "max rel. error of w_tip over the table", worst_w, 0.005));
 }
 
 TEST(CantileverShear, TipDeflectionConvergesWithTheMesh) {

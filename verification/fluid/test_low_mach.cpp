@@ -92,6 +92,9 @@ TEST(LowMach, PreconditionedCpIndependentOfMachAndConvergenceUniform) {
     lo = std::min(lo, runs[i].iterations);
     hi = std::max(hi, runs[i].iterations);
   }
+  // Preconditioning removes the Mach dependence of the convergence: without it the acoustic
+  // stiffness grows as 1/M, i.e. 30x more iterations from M = 0.3 to 0.01. 1.5 admits the
+  // residual differences of the grids' discrete solutions, not any 1/M growth.
   EXPECT_TRUE(fsi::testing::report_at_most("low Mach bump: iterations for 1e-10, M 0.3..0.01",
                                            "max/min iteration ratio", static_cast<double>(hi) / lo, 1.5));
 

@@ -104,8 +104,10 @@ void order_study(double mach, const std::vector<int>& levels, bool limited) {
     const double oi = std::log2(e[f - 1].linf[v] / e[f].linf[v]);
     const std::string tag = fmt::format("MMS 3D NS {}{} {}^3->{}^3 {}", limited ? "van Albada " : "", mach,
                                         levels[f - 1], levels[f], names[v]);
-    // Design order 2; margins 0.1 (L2) and 0.2 (L-inf, which sees the boundary cells
-    // and the grid's largest skew) as the issue specifies.
+    // Design order 2. Between the two finest grids the higher-order terms still lower the
+    // observed order by a few hundredths; 1.9 (L2) leaves that and cannot be met by a
+    // first-order scheme (order ~1). L-inf sees the boundary cells and the grid's largest
+    // skew, where the error converges last: 1.8.
     EXPECT_TRUE(fsi::testing::report_at_least(tag, "observed order L2", o2, 1.9));
     EXPECT_TRUE(fsi::testing::report_at_least(tag, "observed order Linf", oi, 1.8));
   }

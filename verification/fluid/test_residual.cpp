@@ -64,8 +64,8 @@ TEST(Residual, FreestreamPreservedOnDistortedGrid) {
     bcs.apply(g, q);
     res.evaluate(q, r);
     // Sums of 6 face fluxes of size O(1) each: round-off ~ 10 eps ~ 2e-15 relative; the
-    // bound 1e-12 is the requirement (1000x above round-off, far below any
-    // metric inconsistency, which would be O(h) ~ 1e-1).
+    // bound 1e-12 is 500x above round-off and far below any metric inconsistency, which
+    // would be O(h) ~ 1e-1.
     EXPECT_TRUE(fsi::testing::report_at_most(fmt::format("freestream on distorted grid, M={}", mach),
                                              "max |R| / (flux scale x face area)",
                                              relative_residual(g, fs, r), 1e-12));

@@ -117,8 +117,10 @@ TEST(ArcLength, FollowsTheSnapThroughOfAShallowTwoBarTruss) {
     return std::max(std::abs(w[k + 1] - w[k]), std::abs(w[k] - w[k - 1]));
   };
   const double dy_max = gap(kmax), dy_min = gap(kmin);
+  // The quadratic model above needs steps small against y* (relative cubic term ≤ 0.1 · 1/3).
   EXPECT_LE(dy_max, 0.2 * kYStar);
   EXPECT_LE(dy_min, 0.2 * kYStar);
+  // No sample beyond the exact extremes, up to the equilibrium tolerance of the points (1e-9 above).
   EXPECT_LE(lambda[kmax], 1.0 + 1e-9);
   EXPECT_GE(lambda[kmin], -1.0 - 1e-9);
   EXPECT_TRUE(fsi::testing::report_at_most("arc length: von Mises truss", "1 − max λ (limit load P_lim)",

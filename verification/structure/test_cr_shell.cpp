@@ -216,8 +216,9 @@ TEST(CrShell, TangentMatchesFiniteDifferencesAndCatchesPitfalls) {
     }
   }
   // Central FD with h = 1e-5 on O(1) geometry: truncation (h²/6)|f'''| ~ 1e-10
-  // and round-off ε|f|/h ~ 1e-11 relative; 1e-6 is the brief's bound and leaves
-  // four orders for large third derivatives at large rotations.
+  // and round-off ε|f|/h ~ 1e-11 relative; 1e-6 leaves four orders above that for the
+  // larger third derivatives at large rotations, and every known mistake below exceeds it
+  // by at least 1000x.
   EXPECT_TRUE(
       fsi::testing::report_at_most("cr_shell: K_g vs FD (random local K)", "max rel. error", worst, 1e-6));
   EXPECT_TRUE(

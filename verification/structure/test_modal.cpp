@@ -212,7 +212,8 @@ TEST(Modal, SuiteSparseShiftInvertMatchesDenseGeneralisedEigensolve) {
   // eigenvalues: the default shift (lowest modes) and an interior shift (the modes
   // nearest σ). The pencil is well conditioned (λ_max/λ_1 ~ 400, cond(M) ~ 10), so
   // the dense eigenvalues are exact to ~1e-13 relative; Lanczos converges the Ritz
-  // values to ModalOptions::tolerance = 1e-12. Hence 1e-10 (the brief's figure).
+  // values to ModalOptions::tolerance = 1e-12 (relative residual; for this well-separated
+  // spectrum the eigenvalue error is of that order). Hence 1e-10: 100x the solver tolerance.
   double worst = 0.0;
   ModalOptions o;
   o.num_modes = nev;

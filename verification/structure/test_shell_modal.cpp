@@ -66,7 +66,7 @@ TEST(ShellModal, SzeStripFirstBendingAgainstBeamTheory) {
   const double E = 1.2e6, L = 10.0, b = 1.0, h = 0.1, rho = 3.1314e-4;
   const double ei = E * b * h * h * h / 12.0, rho_a = rho * b * h;
   const double f_beam = std::pow(1.8751040687 / L, 2) * std::sqrt(ei / rho_a) / (2.0 * std::numbers::pi);
-  ASSERT_NEAR(f_beam, 10.0, 0.01);  // the brief's figure: 10.0 Hz
+  ASSERT_NEAR(f_beam, 10.0, 0.01);  // ρ was chosen (5 digits) to give 10.0 Hz
   std::vector<double> err;
   for (int nx : {8, 16, 32}) {
     // ν = 0: no anticlastic coupling, plate bending = beam bending. The lowest mode
@@ -74,7 +74,10 @@ TEST(ShellModal, SzeStripFirstBendingAgainstBeamTheory) {
     const auto f = cantilever_frequencies(L, b, nx, 2, E, 0.0, h, rho, 1);
     err.push_back(std::abs(f[0] - f_beam) / f_beam);
   }
-  // Converged mesh (32 × 2 cells): within 0.5% (the brief's bound; measured 1.6e-4).
+  // Converged mesh (32 × 2 cells): measured 1.6e-4, which is the size of the model difference
+  // (rotary inertia, absent from Euler-Bernoulli, O((h/L)²) = 1e-4; see below) plus the
+  // remaining discretisation error (falling 4.3e-4 -> 1.6e-4). 5e-3 is 30x that; the point of
+  // the test is the agreement with the beam, the refinement is checked below.
   EXPECT_TRUE(
       fsi::testing::report_at_most("Sze strip first bending, 32x2", "rel. error vs beam", err[2], 5e-3));
   // The error falls with refinement (measured 4.3e-4, 2.7e-4, 1.6e-4, from below)
