@@ -32,3 +32,4 @@ fsi_add_test(test_dynamic_case SOURCES test_dynamic_case.cpp LABELS verification
 # Units that had no test of their own (issue 8, item 15).
 fsi_add_test(test_arc_length SOURCES test_arc_length.cpp LABELS verification TIMEOUT 60 LIBS fsi_structure)
 fsi_add_test(test_shell_model SOURCES test_shell_model.cpp LABELS verification TIMEOUT 60 LIBS fsi_structure fsi_io)
+fsi_add_test(test_triangle_geometry SOURCES test_triangle_geometry.cpp LABELS unit TIMEOUT 60 LIBS fsi_structure)
