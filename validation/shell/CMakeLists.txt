@@ -13,3 +13,9 @@ fsi_add_test(validation_shell_sze_nonlinear SOURCES test_sze_nonlinear.cpp LABEL
 fsi_add_test(validation_shell_sze_nonlinear_long SOURCES test_sze_nonlinear.cpp LABELS validation long TIMEOUT 3600
              LIBS fsi_structure fsi_io)
 target_compile_definitions(validation_shell_sze_nonlinear_long PRIVATE SHELLVAL_LONG=1)
+# Whole load-deflection curves of Sze (2004) 3.3 and 3.4 on mesh families (default: coarser meshes).
+fsi_add_test(validation_shell_sze_curves SOURCES test_sze_curves.cpp LABELS validation TIMEOUT 300
+             LIBS fsi_structure fsi_io)
+fsi_add_test(validation_shell_sze_curves_long SOURCES test_sze_curves.cpp LABELS validation long TIMEOUT 3600
+             LIBS fsi_structure fsi_io)
+target_compile_definitions(validation_shell_sze_curves_long PRIVATE SHELLVAL_LONG=1)

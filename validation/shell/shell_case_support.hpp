@@ -23,6 +23,17 @@
 
 namespace fsi::shellval {
 
+/// The `long` build of a validation program (SHELLVAL_LONG, defined per target) runs the
+/// full study: finer meshes, more load steps.
+#ifdef SHELLVAL_LONG
+inline constexpr bool kLong = true;
+#else
+inline constexpr bool kLong = false;
+#endif
+
+/// (from, to) replacements of a case file's text (run_case).
+using Edits = std::vector<std::pair<std::string, std::string>>;
+
 // The schema outlives every CaseFile made with it (a CaseFile refers to its schema).
 inline const CaseSchema& static_schema() {
   static const CaseSchema schema = [] {

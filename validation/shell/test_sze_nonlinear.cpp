@@ -1,12 +1,12 @@
-// Validation: the other Sze, Liu & Lo (2004) benchmarks run from a .msh file
-// of cases/shell/meshes and a case file of cases/shell/ alone (no code):
-// slit annular plate, hemisphere with 18° hole, pull-out of an open cylinder,
-// hinged roof snap-through (arc length). Each run must reach the final load;
-// the checks are the qualitative behaviour Sze et al. describe
-// (validation/shell/data/sze2004_nonlinear.csv), and the end values are
-// reported. The default build runs shortened versions (fewer load steps, the
-// coarse hemisphere mesh); the `long` build (SHELLVAL_LONG) runs the case
-// files as shipped.
+// Validation: two more Sze, Liu & Lo (2004) benchmarks run from a .msh file of
+// cases/shell/meshes and a case file of cases/shell/ alone (no code): pull-out of an
+// open cylinder and the hinged roof snap-through (arc length). Each run must reach
+// the final load; the checks are the qualitative behaviour Sze et al. describe
+// (validation/shell/data/sze2004_nonlinear.csv), and the end values are reported.
+// The slit annular plate and the hemisphere, whose tables are in the repository,
+// are asserted over the whole curve on a mesh family in test_sze_curves.cpp.
+// The default build runs shortened versions (fewer load steps); the `long` build
+// (SHELLVAL_LONG) runs the case files as shipped.
 #include <cmath>
 
 #include "shell_case_support.hpp"
@@ -14,13 +14,8 @@
 namespace {
 using namespace fsi;
 
-#ifdef SHELLVAL_LONG
-constexpr bool kLong = true;
-#else
-constexpr bool kLong = false;
-#endif
-
-using Edits = std::vector<std::pair<std::string, std::string>>;
+using shellval::Edits;
+using shellval::kLong;
 
 std::string curve;  // end values, written as a table after the last test
 
@@ -35,46 +30,6 @@ shellval::CaseRun run(const std::string& file, const Edits& shortened) {
 
 double last(const shellval::CaseRun& r, const std::string& col) {
   return r.history.at(col).back();
-}
-
-TEST(SzeNonlinear, SlitAnnularPlate) {
-  const auto r = run("slit_annular_plate.toml", {{"steps = 40", "steps = 20"}});
-  const double wa = last(r, "A_uz"), wb = last(r, "B_uz");
-  EXPECT_GT(wa, 0.0);
-  EXPECT_GT(wb, wa);
-  std::map<std::string, double> ref;
-  for (const auto& row : shellval::read_reference("sze2004_slit_annular_plate.csv")) {
-    EXPECT_FALSE(row.at("source").empty());
-    ref[row.at("point")] = std::stod(row.at("w_at_q_max"));
-  }
-  // 1.5 %: Sze et al.'s figures are S4R results on the same 10 x 80 grid (their own
-  // discretisation error, not given, is of the order of the 0.5 % by which triangles and
-  // quadrilaterals differ here), plus the Newton tolerance 1e-5 of the case file (< 0.01 %).
-  const double ea = std::abs(wa - ref.at("A")) / ref.at("A"), eb = std::abs(wb - ref.at("B")) / ref.at("B");
-  EXPECT_TRUE(fsi::testing::report_at_most("validation: slit annular plate (Sze 2004)", "rel. error of W_A",
-                                           ea, 0.015));
-  EXPECT_TRUE(fsi::testing::report_at_most("validation: slit annular plate (Sze 2004)", "rel. error of W_B",
-                                           eb, 0.015));
-  curve += fmt::format(
-      "| slit annular plate | q = 0.8 | {} | W_A = {:.3f} (Sze {}: {:+.2f} %), W_B = {:.3f} (Sze {}: {:+.2f} "
-      "%) |\n",
-      r.summary.steps, wa, ref.at("A"), 100 * (wa - ref.at("A")) / ref.at("A"), wb, ref.at("B"),
-      100 * (wb - ref.at("B")) / ref.at("B"));
-  fsi::testing::report_at_least("validation: slit annular plate (Sze 2004)", "final load factor",
-                                r.summary.load_factor, 1.0);
-}
-
-TEST(SzeNonlinear, HemisphereWithHole) {
-  const auto r = run("hemisphere_nonlinear.toml",
-                     {{"meshes/hemisphere_18deg_hole_16x16.msh\"", "meshes/hemisphere_18deg_hole_8x8.msh\""},
-                      {"steps = 40", "steps = 10"}});
-  const double ua = last(r, "A_ux"), ub = last(r, "B_uy");
-  EXPECT_GT(ua, 0.0);
-  EXPECT_GT(-ub, ua);
-  curve += fmt::format("| hemisphere, 18° hole | F = 400 | {} | u_A = {:.3f}, -u_B = {:.3f} |\n",
-                       r.summary.steps, ua, -ub);
-  fsi::testing::report_at_least("validation: hemisphere with hole (Sze 2004)", "final load factor",
-                                r.summary.load_factor, 1.0);
 }
 
 TEST(SzeNonlinear, PullOutOfAnOpenCylinder) {
@@ -108,6 +63,9 @@ TEST(SzeNonlinear, HingedRoofSnapThrough) {
     }
     if (peak > 0 && lf[i] < peak) fall = std::max(fall, peak - lf[i]);
   }
+  // The curve of Sze et al. falls from the limit load (~2230 of P_max = 3000) to negative loads
+  // before it rises again: a fall of at least a tenth of the peak cannot be a Newton wiggle
+  // (the steps converge to 1e-8 of the load), only a limit point.
   EXPECT_GT(fall, 0.1 * peak) << "no limit point on the path";
   // Centre deflection at P = P_max: linear interpolation between the steps around λ = 1 on the
   // last rising branch.
