@@ -33,3 +33,6 @@ fsi_add_test(test_dynamic_case SOURCES test_dynamic_case.cpp LABELS verification
 fsi_add_test(test_arc_length SOURCES test_arc_length.cpp LABELS verification TIMEOUT 60 LIBS fsi_structure)
 fsi_add_test(test_shell_model SOURCES test_shell_model.cpp LABELS verification TIMEOUT 60 LIBS fsi_structure fsi_io)
 fsi_add_test(test_triangle_geometry SOURCES test_triangle_geometry.cpp LABELS unit TIMEOUT 60 LIBS fsi_structure)
+# (target name: fluid/ has a test_boundary_conditions too)
+fsi_add_test(test_structure_boundary_conditions SOURCES test_boundary_conditions.cpp LABELS verification TIMEOUT 60
+             LIBS fsi_structure fsi_io)
