@@ -6,3 +6,4 @@ fsi_add_test(test_benchmark_meshes SOURCES test_benchmark_meshes.cpp LABELS regr
 # Units that had no test of their own (issue 8, item 15).
 fsi_add_test(test_output_dir SOURCES test_output_dir.cpp LABELS unit TIMEOUT 60 LIBS fsi_io)
 fsi_add_test(test_csv_writer SOURCES test_csv_writer.cpp LABELS unit TIMEOUT 60 LIBS fsi_io)
+fsi_add_test(test_gmsh_writer SOURCES test_gmsh_writer.cpp LABELS unit TIMEOUT 60 LIBS fsi_io)
