@@ -66,3 +66,7 @@ fsi_add_test(test_local_time_step SOURCES test_local_time_step.cpp
              LABELS unit TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_unsteady_case SOURCES test_unsteady_case.cpp
              LABELS verification TIMEOUT 120 LIBS fsi_fluid)
+# Units that had no test of their own (issue 8, item 15).
+fsi_add_test(test_explicit_rk SOURCES test_explicit_rk.cpp LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_flow_conditions SOURCES test_flow_conditions.cpp LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_flow_field SOURCES test_flow_field.cpp LABELS unit TIMEOUT 60 LIBS fsi_fluid)
