@@ -8,7 +8,7 @@ namespace fsi::app {
 
 void declare_common_keys(CaseSchema& s, const std::vector<std::string>& type_names) {
   s.add(string_key("case.type", "kind of analysis", std::nullopt, type_names)).required();
-  s.add(string_key("case.name", "short name used in output file names", "case"));
+  s.add(string_key("case.name", "short name used in output file names", "case")).file_name();
   s.add(string_key("case.description", "free text, copied to the run log", ""));
 }
 

@@ -9,9 +9,10 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
-#include <toml++/toml.h>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "app/case_registry.hpp"
 #include "app/describe.hpp"
@@ -29,21 +30,16 @@ enum ExitCode { kOk = 0, kFailure = 1, kInputError = 2, kNumericalError = 3 };
 
 const app::CaseType& find_type(const fs::path& file) {
   // Read only [case].type first to pick the schema; the full validation follows.
-  std::string type;
-  try {
-    const auto tbl = toml::parse_file(file.string());
-    type = tbl["case"]["type"].value_or(std::string{});
-  } catch (const toml::parse_error& e) {
-    throw InputError(fmt::format("{}: line {}, column {}: malformed TOML: {}", file.string(),
-                                 e.source().begin.line, e.source().begin.column, e.description()));
-  }
-  std::string names;
-  for (const auto& t : app::case_types()) {
+  std::ifstream in(file);
+  if (!in) throw InputError(fmt::format("{}: cannot open case file", file.string()));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::vector<std::string> names;
+  for (const auto& t : app::case_types()) names.push_back(t.name);
+  const std::string type = CaseFile::choice_before_schema(text.str(), file.string(), "case.type", names);
+  for (const auto& t : app::case_types())
     if (t.name == type) return t;
-    names += (names.empty() ? "" : ", ") + t.name;
-  }
-  throw InputError(fmt::format("{}: key 'case.type' = \"{}\": unknown case type; allowed: {}", file.string(),
-                               type, names.empty() ? "(none registered)" : names));
+  throw std::logic_error("case type '" + type + "' accepted but not registered");
 }
 
 int run_case(const fs::path& file, const fs::path& out_dir, const app::RunOptions& options) {

@@ -5,6 +5,7 @@
 
 #include <toml++/toml.h>
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -22,15 +23,70 @@ struct CaseNode::Context {
 
 namespace {
 
+/// Shortest text that reads back to the same double (0.7, not 0.69999999999999996).
+std::string shortest(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
 std::string node_text(const toml::node& n) {
-  std::ostringstream os;
-  if (auto s = n.as_string())
-    os << '"' << s->get() << '"';
-  else
+  std::string t;
+  if (auto s = n.as_string()) {
+    t = '"' + s->get() + '"';
+  } else if (auto f = n.as_floating_point()) {
+    t = shortest(f->get());
+  } else if (auto a = n.as_array(); a && !a->is_array_of_tables()) {
+    t = "[";
+    for (std::size_t i = 0; i < a->size(); ++i) t += (i ? ", " : "") + node_text((*a)[i]);
+    t += "]";
+  } else {
+    std::ostringstream os;
     os << toml::toml_formatter{n, toml::format_flags::none};
-  std::string t = os.str();
+    t = os.str();
+  }
   if (t.size() > 60) t = t.substr(0, 57) + "...";
   return t;
+}
+
+/// The TOML type of a value, in the words KeyType uses ("integer", "real", ...).
+std::string type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::string:
+      return "string";
+    case toml::node_type::integer:
+      return "integer";
+    case toml::node_type::floating_point:
+      return "real";
+    case toml::node_type::boolean:
+      return "boolean";
+    case toml::node_type::array:
+      return "array";
+    case toml::node_type::table:
+      return "table";
+    default:
+      return "date/time";
+  }
+}
+
+/// "<file>: line L, column C: malformed TOML: <toml++ text>" plus the line itself
+/// and, where toml++'s text is cryptic, what is probably wrong.
+std::string malformed_message(const std::string& text, const std::string& name, const toml::parse_error& e) {
+  const auto line_no = e.source().begin.line;
+  std::string line;
+  std::istringstream in(text);
+  for (toml::source_index l = 1; std::getline(in, line) && l < line_no; ++l) {
+  }
+  const std::string what(e.description());
+  std::string hint;
+  if (what.find("string") != std::string::npos &&
+      (what.find("control character") != std::string::npos || what.find("end-of-file") != std::string::npos))
+    hint =
+        "; hint: a string is probably missing its closing quote (a quoted string must end on the "
+        "line it starts; text over several lines needs triple quotes)";
+  if (line.size() > 80) line = line.substr(0, 77) + "...";
+  return fmt::format("{}: line {}, column {}: malformed TOML: {}{}\n  line {}: {}", name, line_no,
+                     e.source().begin.column, what, hint, line_no, line);
 }
 
 std::string where(const toml::node& n) {
@@ -87,6 +143,11 @@ class Validator {
                                  allowed.empty() ? "none" : fmt::format("{}", fmt::join(allowed, ", "))));
   }
 
+  [[noreturn]] void wrong_type(const KeySpec& spec, const toml::node& node, const std::string& dpath) {
+    bad(spec, node, dpath,
+        fmt::format("wrong type ({}, expected {})", type_name(node), to_string(spec.type)));
+  }
+
   [[noreturn]] void bad(const KeySpec& spec, const toml::node& node, const std::string& dpath,
                         const std::string& why) {
     throw InputError(fmt::format("{}{}: key '{}' = {}: {}; allowed: {}{}", file_, where(node), dpath,
@@ -105,23 +166,23 @@ class Validator {
   void check(const KeySpec& spec, const toml::node& node, const std::string& dpath) {
     switch (spec.type) {
       case KeyType::real:
-        if (!node.is_number()) bad(spec, node, dpath, "expected a real number");
+        if (!node.is_number()) wrong_type(spec, node, dpath);
         number_bounds(spec, node, dpath, node.value<double>().value());
         break;
       case KeyType::integer:
-        if (!node.is_integer()) bad(spec, node, dpath, "expected an integer");
+        if (!node.is_integer()) wrong_type(spec, node, dpath);
         number_bounds(spec, node, dpath, static_cast<double>(node.value<long>().value()));
         break;
       case KeyType::boolean:
-        if (!node.is_boolean()) bad(spec, node, dpath, "expected true or false");
+        if (!node.is_boolean()) wrong_type(spec, node, dpath);
         break;
       case KeyType::string: {
-        if (!node.is_string()) bad(spec, node, dpath, "expected a string");
-        if (!spec.choices.empty()) {
-          const std::string v = node.value<std::string>().value();
-          if (std::find(spec.choices.begin(), spec.choices.end(), v) == spec.choices.end())
-            bad(spec, node, dpath, "not an allowed value");
-        }
+        if (!node.is_string()) wrong_type(spec, node, dpath);
+        const std::string v = node.value<std::string>().value();
+        if (!spec.choices.empty() &&
+            std::find(spec.choices.begin(), spec.choices.end(), v) == spec.choices.end())
+          bad(spec, node, dpath, "not an allowed value");
+        if (spec.file_name && !is_file_name_token(v)) bad(spec, node, dpath, "not a plain file name");
         break;
       }
       case KeyType::real_array: {
@@ -290,8 +351,7 @@ CaseFile CaseFile::parse(const std::string& text, const std::string& name, const
   try {
     ctx->root = std::make_shared<toml::table>(toml::parse(text, name));
   } catch (const toml::parse_error& e) {
-    throw InputError(fmt::format("{}: line {}, column {}: malformed TOML: {}", name, e.source().begin.line,
-                                 e.source().begin.column, e.description()));
+    throw InputError(malformed_message(text, name, e));
   }
   Validator(schema, name).table(*ctx->root, "", "");
   const toml::table* root = ctx->root.get();
@@ -305,6 +365,27 @@ CaseFile CaseFile::load(const std::filesystem::path& file, const CaseSchema& sch
   buf << in.rdbuf();
   const auto dir = file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
   return parse(buf.str(), file.string(), schema, dir);
+}
+
+std::string CaseFile::choice_before_schema(const std::string& text, const std::string& name,
+                                           const std::string& key, const std::vector<std::string>& choices) {
+  toml::table root;
+  try {
+    root = toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    throw InputError(malformed_message(text, name, e));
+  }
+  const std::string allowed = fmt::format("one of: {}", fmt::join(choices, ", "));
+  const toml::node* n = root.at_path(key).node();
+  if (!n) throw InputError(fmt::format("{}: missing required key '{}'; allowed: {}", name, key, allowed));
+  if (!n->is_string())
+    throw InputError(fmt::format("{}{}: key '{}' = {}: wrong type ({}, expected string); allowed: {}", name,
+                                 where(*n), key, node_text(*n), type_name(*n), allowed));
+  const std::string v = n->value<std::string>().value();
+  if (std::find(choices.begin(), choices.end(), v) == choices.end())
+    throw InputError(fmt::format("{}{}: key '{}' = {}: not an allowed value; allowed: {}", name, where(*n),
+                                 key, node_text(*n), allowed));
+  return v;
 }
 
 }  // namespace fsi

@@ -66,6 +66,11 @@ class CaseFile : public CaseNode {
   /// Same from text (`name` stands for the file in messages; paths resolve against `base_dir`).
   static CaseFile parse(const std::string& text, const std::string& name, const CaseSchema& schema,
                         const std::filesystem::path& base_dir = ".");
+  /// Reads one string key that picks the schema (e.g. `case.type`) before the full
+  /// validation; InputError for malformed TOML, a missing key, a value of the
+  /// wrong type or one not in `choices`.
+  static std::string choice_before_schema(const std::string& text, const std::string& name,
+                                          const std::string& key, const std::vector<std::string>& choices);
 
  private:
   using CaseNode::CaseNode;

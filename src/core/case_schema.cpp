@@ -34,7 +34,19 @@ std::string number(double v) {
 }
 }  // namespace
 
+bool is_file_name_token(const std::string& s) {
+  if (s.empty() || s.size() > kMaxFileNameLength || s == "." || s == "..") return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-' || c == '.';
+  });
+}
+
 std::string KeySpec::allowed_text() const {
+  if (file_name)
+    return fmt::format(
+        "a plain file name: letters, digits, '_', '-', '.'; 1 to {} characters; not '.' or '..'",
+        kMaxFileNameLength);
   if (!choices.empty()) return fmt::format("one of: {}", fmt::join(choices, ", "));
   std::string text;
   if (min && max) {
@@ -170,6 +182,11 @@ CaseSchema& CaseSchema::open_range(double lo, double hi) {
 }
 CaseSchema& CaseSchema::required() {
   keys_.back().required = true;
+  return *this;
+}
+
+CaseSchema& CaseSchema::file_name() {
+  keys_.back().file_name = true;
   return *this;
 }
 

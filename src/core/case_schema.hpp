@@ -14,6 +14,11 @@
 
 namespace fsi {
 
+inline constexpr std::size_t kMaxFileNameLength = 64;
+
+/// True when `s` is a plain file-name token (see CaseSchema::file_name).
+bool is_file_name_token(const std::string& s);
+
 enum class KeyType { real, integer, boolean, string, real_array, string_array, table_array };
 
 std::string to_string(KeyType type);
@@ -34,6 +39,7 @@ struct KeySpec {
   bool max_exclusive = false;
   std::vector<std::string> choices;       // allowed strings (empty: any)
   std::optional<std::size_t> array_size;  // exact length of a real_array
+  bool file_name = false;                 // string used in output paths: a plain file-name token
 
   /// "> 0", "in [-1/3, 0]", "one of: a, b" ... for messages and `describe`.
   std::string allowed_text() const;
@@ -63,6 +69,9 @@ class CaseSchema {
   CaseSchema& range(double lo, double hi);       // [lo, hi]
   CaseSchema& open_range(double lo, double hi);  // (lo, hi)
   CaseSchema& required();
+  /// The string becomes part of output file names: letters, digits, '_', '-', '.',
+  /// 1..kMaxFileNameLength characters, not "." or "..".
+  CaseSchema& file_name();
 
   const KeySpec* find(const std::string& path) const;
   const std::vector<KeySpec>& keys() const { return keys_; }
