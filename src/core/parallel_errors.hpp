@@ -5,6 +5,7 @@
 // solver that reports it and restores the last good state. Wrap the loop body
 // in run(); call rethrow() after the region.
 
+#include <atomic>
 #include <exception>
 #include <mutex>
 
@@ -15,13 +16,13 @@ class ParallelErrors {
   /// Runs f; the first exception thrown by any thread is kept, later ones dropped.
   template <typename F>
   void run(F&& f) noexcept {
-    if (failed_) return;  // benign race: only skips work once a failure is known
+    if (failed_.load(std::memory_order_relaxed)) return;  // only skips work once a failure is known
     try {
       f();
     } catch (...) {
       std::lock_guard lock(mutex_);
       if (!first_) first_ = std::current_exception();
-      failed_ = true;
+      failed_.store(true, std::memory_order_relaxed);
     }
   }
   /// Rethrows the kept exception, if any (call outside the parallel region).
@@ -32,7 +33,7 @@ class ParallelErrors {
  private:
   std::exception_ptr first_;
   std::mutex mutex_;
-  volatile bool failed_ = false;
+  std::atomic<bool> failed_{false};  // read by every thread: a plain bool would be a data race
 };
 
 }  // namespace fsi

@@ -50,16 +50,20 @@ void AdiSolver::step(FlowField& q, const FlowField& r, const std::vector<Field>&
     double* db = d_[static_cast<std::size_t>(b)].data();
     const auto n = lay.counts();
     // D = VΓ/Δτ (seed eq. 1: preconditioned pseudo-time term), X = −R.
+    ParallelErrors diag_errors;
 #pragma omp parallel for collapse(2) schedule(static) if (parallel_worthwhile(lay))
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)
-        for (int i = 0; i < n[0]; ++i) {
-          const std::ptrdiff_t c = lay.index(i, j, k);
-          const double v = blk.volumes()[static_cast<std::size_t>(c)];
-          Eigen::Map<Mat5>(db + 25 * c) = (v / dt[static_cast<std::size_t>(b)].cell(c)[0]) *
-                                          preconditioning_matrix(cell_q(qb, c), ur.cell(c)[0], gas);
-          cell_q(xb, c) = -cell_q(r.block(b), c);
-        }
+        diag_errors.run([&] {
+          for (int i = 0; i < n[0]; ++i) {
+            const std::ptrdiff_t c = lay.index(i, j, k);
+            const double v = blk.volumes()[static_cast<std::size_t>(c)];
+            Eigen::Map<Mat5>(db + 25 * c) = (v / dt[static_cast<std::size_t>(b)].cell(c)[0]) *
+                                            preconditioning_matrix(cell_q(qb, c), ur.cell(c)[0], gas);
+            cell_q(xb, c) = -cell_q(r.block(b), c);
+          }
+        });
+    diag_errors.rethrow();  // preconditioning_matrix refuses a non-finite or non-positive U_r
     for (int d = 0; d < 3; ++d) {
       const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
       const std::ptrdiff_t s = lay.stride(d);
@@ -144,6 +148,7 @@ void AdiSolver::step(FlowField& q, const FlowField& r, const std::vector<Field>&
     }
     // Q += ΔQ with a positivity safeguard.
     Field& qw = q.block(b);
+    // arithmetic on stored doubles only: nothing in this loop can throw
 #pragma omp parallel for collapse(2) schedule(static) if (parallel_worthwhile(lay))
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)

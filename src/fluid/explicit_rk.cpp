@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 
 #include "core/error.hpp"
+#include "core/parallel_errors.hpp"
 
 namespace fsi::fluid {
 
@@ -21,18 +22,22 @@ void ExplicitRk::update(const FlowField& q0, FlowField& q, const FlowField& r, c
     const auto& blk = grid.block(b);
     const auto& lay = blk.layout();
     const Field& ur = residual_.reference_velocity()[static_cast<std::size_t>(b)];
+    ParallelErrors errors;
 #pragma omp parallel for collapse(2) schedule(static) if (parallel_worthwhile(lay))
     for (int k = 0; k < blk.nk(); ++k)
       for (int j = 0; j < blk.nj(); ++j)
-        for (int i = 0; i < blk.ni(); ++i) {
-          const std::ptrdiff_t c = lay.index(i, j, k);
-          const Vec5 qc = cell_q(q.block(b), c);
-          const Mat5 g = preconditioning_matrix(qc, ur.cell(c)[0], gas);  // seed eq. 1
-          const double f =
-              alpha * dt[static_cast<std::size_t>(b)].cell(c)[0] / blk.volumes()[static_cast<std::size_t>(c)];
-          cell_q(q.block(b), c) =
-              cell_q(q0.block(b), c) - f * g.partialPivLu().solve(Vec5(cell_q(r.block(b), c)));
-        }
+        errors.run([&] {
+          for (int i = 0; i < blk.ni(); ++i) {
+            const std::ptrdiff_t c = lay.index(i, j, k);
+            const Vec5 qc = cell_q(q.block(b), c);
+            const Mat5 g = preconditioning_matrix(qc, ur.cell(c)[0], gas);  // seed eq. 1
+            const double f = alpha * dt[static_cast<std::size_t>(b)].cell(c)[0] /
+                             blk.volumes()[static_cast<std::size_t>(c)];
+            cell_q(q.block(b), c) =
+                cell_q(q0.block(b), c) - f * g.partialPivLu().solve(Vec5(cell_q(r.block(b), c)));
+          }
+        });
+    errors.rethrow();  // preconditioning_matrix refuses a non-finite or non-positive U_r
   }
 }
 

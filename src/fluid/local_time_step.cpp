@@ -1,5 +1,7 @@
 #include "fluid/local_time_step.hpp"
 
+#include "core/parallel_errors.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -20,25 +22,29 @@ void local_time_steps(const Residual& residual, const FlowField& q, double cfl, 
     const Field& qb = q.block(b);
     const Field& ur = residual.reference_velocity()[static_cast<std::size_t>(b)];
     Field& db = dt[static_cast<std::size_t>(b)];
+    ParallelErrors errors;
 #pragma omp parallel for collapse(2) schedule(static) if (parallel_worthwhile(lay))
     for (int k = 0; k < blk.nk(); ++k)
       for (int j = 0; j < blk.nj(); ++j)
-        for (int i = 0; i < blk.ni(); ++i) {
-          const std::ptrdiff_t c = lay.index(i, j, k);
-          const Vec5 qc = cell_q(qb, c);
-          const double v = blk.volumes()[static_cast<std::size_t>(c)];
-          const double rho = density(qc, gas);
-          double sum = 0.0;
-          for (int d = 0; d < 3; ++d) {
-            const Vec3 s = 0.5 * (blk.face_vectors(d)[static_cast<std::size_t>(c)] +
-                                  blk.face_vectors(d)[static_cast<std::size_t>(c + lay.stride(d))]);
-            const double a = s.norm();
-            if (!(a > 0.0)) continue;
-            sum += spectral_radius(qc, s / a, ur.cell(c)[0], gas) * a;  // seed eq. 1 (Weiss & Smith 1995)
-            if (visc) sum += 2.0 * nu_factor / rho * a * a / v;
+        errors.run([&] {
+          for (int i = 0; i < blk.ni(); ++i) {
+            const std::ptrdiff_t c = lay.index(i, j, k);
+            const Vec5 qc = cell_q(qb, c);
+            const double v = blk.volumes()[static_cast<std::size_t>(c)];
+            const double rho = density(qc, gas);
+            double sum = 0.0;
+            for (int d = 0; d < 3; ++d) {
+              const Vec3 s = 0.5 * (blk.face_vectors(d)[static_cast<std::size_t>(c)] +
+                                    blk.face_vectors(d)[static_cast<std::size_t>(c + lay.stride(d))]);
+              const double a = s.norm();
+              if (!(a > 0.0)) continue;
+              sum += spectral_radius(qc, s / a, ur.cell(c)[0], gas) * a;  // seed eq. 1 (Weiss & Smith 1995)
+              if (visc) sum += 2.0 * nu_factor / rho * a * a / v;
+            }
+            db.cell(c)[0] = sum > 0.0 ? cfl * v / sum : 0.0;
           }
-          db.cell(c)[0] = sum > 0.0 ? cfl * v / sum : 0.0;
-        }
+        });
+    errors.rethrow();  // spectral_radius refuses a non-finite or non-positive U_r
   }
 }
 

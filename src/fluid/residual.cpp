@@ -111,22 +111,26 @@ void Residual::update_reference_velocity(const FlowField& q) {
     const Field& f = q.block(b);
     Field& ur = ur_[static_cast<std::size_t>(b)];
     const auto& vols = blk.volumes();
+    ParallelErrors errors;
 #pragma omp parallel for collapse(2) schedule(static) if (parallel_worthwhile(lay))
     for (int k = 0; k < blk.nk(); ++k)
       for (int j = 0; j < blk.nj(); ++j)
-        for (int i = 0; i < blk.ni(); ++i) {
-          const std::ptrdiff_t c = lay.index(i, j, k);
-          const Vec5 qc = cell_q(f, c);
-          double smax = 0.0, dp = 0.0;
-          for (int d = 0; d < 3; ++d) {
-            const std::ptrdiff_t s = lay.stride(d);
-            smax = std::max({smax, blk.face_vectors(d)[static_cast<std::size_t>(c)].norm(),
-                             blk.face_vectors(d)[static_cast<std::size_t>(c + s)].norm()});
-            dp = std::max({dp, std::abs(f.cell(c + s)[kP] - qc[kP]), std::abs(f.cell(c - s)[kP] - qc[kP])});
+        errors.run([&] {
+          for (int i = 0; i < blk.ni(); ++i) {
+            const std::ptrdiff_t c = lay.index(i, j, k);
+            const Vec5 qc = cell_q(f, c);
+            double smax = 0.0, dp = 0.0;
+            for (int d = 0; d < 3; ++d) {
+              const std::ptrdiff_t s = lay.stride(d);
+              smax = std::max({smax, blk.face_vectors(d)[static_cast<std::size_t>(c)].norm(),
+                               blk.face_vectors(d)[static_cast<std::size_t>(c + s)].norm()});
+              dp = std::max({dp, std::abs(f.cell(c + s)[kP] - qc[kP]), std::abs(f.cell(c - s)[kP] - qc[kP])});
+            }
+            const double dx = smax > 0.0 ? vols[static_cast<std::size_t>(c)] / smax : 0.0;
+            ur.cell(c)[0] = fluid::reference_velocity(qc, gas_, options_.preconditioner, dx, dp);
           }
-          const double dx = smax > 0.0 ? vols[static_cast<std::size_t>(c)] / smax : 0.0;
-          ur.cell(c)[0] = fluid::reference_velocity(qc, gas_, options_.preconditioner, dx, dp);
-        }
+        });
+    errors.rethrow();  // an inadmissible state (check_primitive) reaches solve_steady
     // First ghost layer: the adjacent real cell's value (face U_r = max of both sides).
     const auto n = lay.counts();
     for (int d = 0; d < 3; ++d) {
@@ -217,6 +221,7 @@ void Residual::evaluate(const FlowField& q, FlowField& r) {
     Field& rb = r.block(b);
     const Field* src = source_.empty() ? nullptr : &source_[static_cast<std::size_t>(b)];
     const std::ptrdiff_t s0 = lay.stride(0), s1 = lay.stride(1), s2 = lay.stride(2);
+    // arithmetic on stored doubles only: nothing in this loop can throw
 #pragma omp parallel for collapse(2) schedule(static) if (parallel_worthwhile(lay))
     for (int k = 0; k < blk.nk(); ++k)
       for (int j = 0; j < blk.nj(); ++j)

@@ -41,6 +41,29 @@ std::optional<CellLocation> find_non_finite(const MultiblockGrid& grid, const Fl
   return std::nullopt;
 }
 
+/// Where a failure that left every state admissible (e.g. an overflowing flux, a
+/// singular line pivot) is reported: the real cell with the largest local Mach
+/// number |u|/sqrt(T) (∝ |u|/c for an ideal gas), where a blow-up shows first.
+/// Never a ghost cell.
+CellLocation fastest_cell(const MultiblockGrid& grid, const FlowField& q) {
+  CellLocation best{0, grid.block(0).name(), 0, 0, 0};
+  double best_m = -1.0;
+  for (int b = 0; b < grid.block_count(); ++b) {
+    const auto& blk = grid.block(b);
+    for (int k = 0; k < blk.nk(); ++k)
+      for (int j = 0; j < blk.nj(); ++j)
+        for (int i = 0; i < blk.ni(); ++i) {
+          const Vec5 qc = cell_q(q.block(b), blk.layout().index(i, j, k));
+          const double m = qc.segment<3>(kU).norm() / std::sqrt(qc[kT]);
+          if (m > best_m) {
+            best_m = m;
+            best = CellLocation{b, blk.name(), i, j, k};
+          }
+        }
+  }
+  return best;
+}
+
 }  // namespace
 
 SteadyResult solve_steady(const BoundaryConditions& bcs, Residual& residual, FlowField& q,
@@ -67,6 +90,7 @@ SteadyResult solve_steady(const BoundaryConditions& bcs, Residual& residual, Flo
                     o.label, it, what, loc.text(), good_iteration));
   };
 
+  const char* kFastest = "; every state admissible, reported at the largest local Mach number";
   if (auto bad = q.find_inadmissible(grid))
     throw InputError("initial flow state not admissible in " + bad->text());
   last_good = q;
@@ -75,8 +99,9 @@ SteadyResult solve_steady(const BoundaryConditions& bcs, Residual& residual, Flo
     try {
       residual.evaluate(q, r);
     } catch (const NumericalError& e) {
-      const auto loc = q.find_inadmissible(grid).value_or(CellLocation{0, grid.block(0).name(), -1, -1, -1});
-      fail(loc, it, std::string("residual evaluation failed (") + e.what() + ")");
+      const auto bad = q.find_inadmissible(grid);
+      fail(bad.value_or(fastest_cell(grid, q)), it,
+           std::string("residual evaluation failed (") + e.what() + ")" + (bad ? "" : kFastest));
     }
     if (auto bad = find_non_finite(grid, r)) fail(*bad, it, "non-finite residual");
     const ResidualNorms n = residual_norms(grid, r);
@@ -100,8 +125,9 @@ SteadyResult solve_steady(const BoundaryConditions& bcs, Residual& residual, Flo
       else
         rk.step(q, r, dt);
     } catch (const NumericalError& e) {
-      const auto loc = q.find_inadmissible(grid).value_or(CellLocation{0, grid.block(0).name(), -1, -1, -1});
-      fail(loc, it + 1, std::string("update failed (") + e.what() + ")");
+      const auto bad = q.find_inadmissible(grid);
+      fail(bad.value_or(fastest_cell(grid, q)), it + 1,
+           std::string("update failed (") + e.what() + ")" + (bad ? "" : kFastest));
     }
     if (auto bad = q.find_inadmissible(grid)) fail(*bad, it + 1, "non-finite or non-positive p/T");
     progress.update(it + 1, res.drop);

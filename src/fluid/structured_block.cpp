@@ -261,6 +261,7 @@ void StructuredBlock::compute_metrics() {
     hi[static_cast<std::size_t>(d)] += 1;
     auto& fv = face_vector_[static_cast<std::size_t>(d)];
     auto& fc = face_centre_[static_cast<std::size_t>(d)];
+    // geometry arithmetic only: nothing in this loop can throw (the checks follow, serially)
 #pragma omp parallel for schedule(static)
     for (int k = -kGhost; k <= hi[2]; ++k)
       for (int j = -kGhost; j <= hi[1]; ++j)
@@ -272,6 +273,7 @@ void StructuredBlock::compute_metrics() {
   }
 
   std::vector<double> h2cell(size, 0.0);  // squared longest edge, for the checks below
+  // geometry arithmetic only: nothing in this loop can throw (the checks follow, serially)
 #pragma omp parallel for schedule(static)
   for (int k = -kGhost; k < n[2] + kGhost; ++k)
     for (int j = -kGhost; j < n[1] + kGhost; ++j)

@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "core/error.hpp"
 #include "fluid/boundary_conditions.hpp"
 #include "fluid/flow_conditions.hpp"
 #include "fluid/grid_generators.hpp"
@@ -91,5 +92,33 @@ TEST(Residual, FreestreamPreservedOnDistortedGrid) {
     EXPECT_TRUE(
         fsi::testing::report_at_most(fmt::format("freestream state after 20 ADI iterations, M={}", mach),
                                      "max relative deviation", dev, bound));
+  }
+}
+
+// Failure injection into each OpenMP loop of the residual (issue 8 item 5): an
+// inadmissible state (p < 0) is met first in update_reference_velocity, an
+// overflowing but admissible one (|u| = 1e200) in face_fluxes. Both must reach
+// the caller as NumericalError; an exception leaving an OpenMP region would
+// call std::terminate and kill this test. Large enough for the threaded path
+// (parallel_worthwhile) and run on the serial one as well.
+TEST(Residual, FailuresInsideOpenMpLoopsReachTheCaller) {
+  for (const int n : {4, 40}) {
+    BoxSpec b;
+    b.ni = b.nj = n;
+    b.nk = 16;
+    const MultiblockGrid g = cartesian_box(b);
+    FlowConditions fc;
+    fc.mach = 0.3;
+    fc.reynolds = 100.0;
+    const FreeStream fs = make_free_stream(fc);
+    Residual res(g, fs.gas, SpatialOptions{});
+    FlowField r(g, fs.primitive);
+    const auto c = g.block(0).layout().index(2, 3, 1);
+    for (const auto& [var, value] : {std::pair{kP, -1.0}, std::pair{kU, 1e200}}) {
+      FlowField q(g, fs.primitive);
+      BoundaryConditions(g, fs).apply(g, q);
+      q.block(0).cell(c)[var] = value;
+      EXPECT_THROW(res.evaluate(q, r), fsi::NumericalError) << "n = " << n << ", variable " << var;
+    }
   }
 }

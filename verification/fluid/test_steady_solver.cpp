@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include "core/error.hpp"
@@ -95,4 +96,75 @@ TEST(SteadySolver, BadOptionsAreRejected) {
   o = SteadyOptions{};
   o.residual_drop = 2.0;
   EXPECT_THROW(validate(o), fsi::InputError);
+}
+
+namespace {
+
+// A small inviscid bump problem and a cell inside it, for the failure tests.
+struct Divergence {
+  FreeStream fs = make_free_stream([] {
+    FlowConditions fc;
+    fc.mach = 0.3;
+    fc.reynolds = std::numeric_limits<double>::infinity();
+    return fc;
+  }());
+  MultiblockGrid g = bump_channel([] {
+    BumpChannelSpec b;
+    b.ni = 16;
+    b.nj = 8;
+    return b;
+  }());
+  CellLocation seen{-9, "", -9, -9, -9};
+
+  std::string run(PseudoTimeScheme scheme, double cfl, const std::function<void(FlowField&)>& perturb) {
+    BoundaryConditions bcs(g, fs);
+    Residual res(g, fs.gas, SpatialOptions{});
+    FlowField q(g, fs.primitive);
+    perturb(q);
+    SteadyOptions o;
+    o.scheme = scheme;
+    o.cfl = o.cfl_start = cfl;
+    o.max_iterations = 200;
+    o.on_failure = [&](const FlowField&, const CellLocation& loc, int) { seen = loc; };
+    try {
+      (void)solve_steady(bcs, res, q, o);
+    } catch (const fsi::NumericalError& e) {
+      return e.what();
+    }
+    return "";
+  }
+  bool real(const CellLocation& l) const {
+    const auto& blk = g.block(0);
+    return l.block == 0 && l.i >= 0 && l.i < blk.ni() && l.j >= 0 && l.j < blk.nj() && l.k >= 0 &&
+           l.k < blk.nk();
+  }
+};
+
+}  // namespace
+
+// Explicit RK at CFL 1000 (stability limit ~2.8) meets an inadmissible state
+// inside Residual::update_reference_velocity, an OpenMP loop: the failure must
+// reach the caller as a NumericalError, not std::terminate (issue 8 item 5).
+TEST(SteadySolver, RkDivergenceInsideAnOpenMpLoopReachesTheCaller) {
+  Divergence d;
+  const std::string e = d.run(PseudoTimeScheme::rk, 1000.0, [](FlowField&) {});
+  EXPECT_NE(e.find("diverged"), std::string::npos) << e;
+  EXPECT_TRUE(d.real(d.seen)) << d.seen.text();
+}
+
+// A state that is admissible (finite, p, T > 0) but makes the flux overflow:
+// the failure is met in face_fluxes with no inadmissible cell to point at. The
+// report must still name a real cell, here the one perturbed (issue 8 item 6:
+// it said cell (-1, -1, -1), a ghost).
+TEST(SteadySolver, DivergenceWithAnAdmissibleStateNamesARealCell) {
+  Divergence d;
+  const auto c = d.g.block(0).layout().index(5, 3, 0);
+  for (const auto scheme : {PseudoTimeScheme::adi, PseudoTimeScheme::rk}) {
+    const std::string e = d.run(scheme, 1.0, [&](FlowField& q) { q.block(0).cell(c)[kU] = 1e200; });
+    EXPECT_NE(e.find("diverged"), std::string::npos) << e;
+    EXPECT_EQ(e.find("-1"), std::string::npos) << e;
+    EXPECT_TRUE(d.real(d.seen)) << d.seen.text();
+    EXPECT_EQ(d.seen.i, 5) << d.seen.text();
+    EXPECT_EQ(d.seen.j, 3) << d.seen.text();
+  }
 }
