@@ -33,7 +33,7 @@ void write_vts(const std::filesystem::path& file, const StructuredBlock& block,
     for (int j = 0; j <= nj; ++j)
       for (int i = 0; i <= ni; ++i) {
         const Vec3& x = block.node(i, j, k);
-        fmt::format_to(out, "{:.17g} {:.17g} {:.17g}\n", x.x(), x.y(), x.z());
+        fmt::format_to(out, "{} {} {}\n", x.x(), x.y(), x.z());
       }
   fmt::format_to(out, "        </DataArray>\n      </Points>\n      <CellData>\n");
   for (const auto& a : arrays) {
@@ -58,7 +58,7 @@ void write_vts(const std::filesystem::path& file, const StructuredBlock& block,
               throw NumericalError(
                   fmt::format("{}: cell array '{}' component {} of block '{}' cell ({}, {}, {}) is {}",
                               file.string(), a.name, c, block.name(), i, j, k, x));
-            fmt::format_to(out, "{:.10g}{}", x, c + 1 == nc ? '\n' : ' ');
+            fmt::format_to(out, "{}{}", x, c + 1 == nc ? '\n' : ' ');
           }
         }
     fmt::format_to(out, "        </DataArray>\n");

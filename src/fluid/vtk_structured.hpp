@@ -1,7 +1,9 @@
 #pragma once
 // ParaView output of structured blocks: one XML StructuredGrid file (.vts,
 // ASCII) per block with named cell-data arrays of any number of components,
-// and a multiblock file (.vtm) referencing them.
+// and a multiblock file (.vtm) referencing them. Numbers are written in the
+// shortest form that reads back to the same double (fmt's "{}"), so every value
+// round-trips exactly: the output is as precise as the solver's state.
 
 #include <filesystem>
 #include <string>

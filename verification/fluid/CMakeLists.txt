@@ -9,6 +9,7 @@ fsi_add_test(test_grid_generators SOURCES test_grid_generators.cpp
              LABELS unit TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_plot3d SOURCES test_plot3d.cpp
              LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_vtk_structured SOURCES test_vtk_structured.cpp LABELS unit TIMEOUT 60 LIBS fsi_fluid)
 
 # Tests of the flow physics kernels.
 fsi_add_test(test_gas SOURCES test_gas.cpp LABELS unit TIMEOUT 60 LIBS fsi_fluid)
