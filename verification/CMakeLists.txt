@@ -26,6 +26,7 @@ add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(structure)
 add_subdirectory(fluid)
+add_subdirectory(app)
 
 # The quick shipped case files, run through `fsi run` into the build tree (label
 # `cases`): they must stay valid input for the current schema and run to the end

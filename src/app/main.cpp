@@ -52,6 +52,7 @@ int run_case(const fs::path& file, const fs::path& out_dir, const app::RunOption
   log::info("fsi {}: {} case '{}' from {} -> {}", FSI_VERSION, type.name, c.string("case.name"),
             file.string(), out.string());
   io::OutputDir dir(out);
+  dir.check_writable();  // before the solve, not after it
   type.run(c, dir, options);
   dir.commit();
   log::info("results written to {}", out.string());

@@ -2,6 +2,7 @@ add_library(fsi_core STATIC
   case_file.cpp
   case_schema.cpp
   log.cpp
+  memory_budget.cpp
   progress.cpp
   rotation.cpp
 )

@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "core/memory_budget.hpp"
 #include "fluid/boundary_conditions.hpp"
 #include "fluid/grid_generators.hpp"
 #include "fluid/plot3d.hpp"
@@ -17,7 +18,7 @@
 namespace fsi::fluid {
 
 void declare_fluid_steady_case(CaseSchema& s) {
-  s.add(real_key("flow.mach", "free-stream Mach number M", "", std::nullopt)).required();
+  s.add(real_key("flow.mach", "free-stream Mach number M", "", std::nullopt)).required().positive();
   s.add(real_key("flow.reynolds", "Reynolds number based on flow.reference_length", "", 1e4)).positive();
   s.add(bool_key("flow.inviscid", "Euler equations (ignores flow.reynolds)", false));
   s.add(real_key("flow.prandtl", "Prandtl number", "", 0.72)).positive();
@@ -27,9 +28,11 @@ void declare_fluid_steady_case(CaseSchema& s) {
   s.add(real_key("flow.beta", "sideslip angle", "deg", 0.0));
 
   s.add(string_key("grid.generator", "grid source", "box", {"box", "bump_channel", "flat_plate", "plot3d"}));
-  s.add(integer_key("grid.ni", "cells in i (box, bump_channel; flat_plate: along the plate)", 16));
-  s.add(integer_key("grid.nj", "cells in j", 16));
-  s.add(integer_key("grid.nk", "cells in k", 1));
+  // bump_channel and flat_plate need >= 2 cells in i and j (see make_grid)
+  s.add(integer_key("grid.ni", "cells in i (box, bump_channel; flat_plate: along the plate)", 16))
+      .range(1, 100000);
+  s.add(integer_key("grid.nj", "cells in j", 16)).range(1, 100000);
+  s.add(integer_key("grid.nk", "cells in k", 1)).range(1, 100000);
   s.add(real_array_key("grid.lengths", "box edge lengths (x, y, z)", "", 3,
                        std::vector<double>{1.0, 1.0, 1.0}));
   s.add(real_key("grid.distortion", "box: smooth interior distortion amplitude", "", 0.0)).range(0.0, 0.2);
@@ -70,25 +73,62 @@ void declare_fluid_steady_case(CaseSchema& s) {
   s.add(string_key("numerics.scheme", "pseudo-time scheme", "adi", {"adi", "rk"}));
   s.add(real_key("numerics.cfl", "final pseudo-time CFL", "", 5.0)).positive();
   s.add(real_key("numerics.cfl_start", "initial CFL (geometric ramp)", "", 1.0)).positive();
-  s.add(integer_key("numerics.cfl_ramp", "iterations of the CFL ramp", 50));
-  s.add(integer_key("numerics.rk_stages", "stages of the explicit scheme", 4));
+  s.add(integer_key("numerics.cfl_ramp", "iterations of the CFL ramp", 50)).range(0, 100000000);
+  s.add(integer_key("numerics.rk_stages", "stages of the explicit scheme", 4)).range(1, 6);
 
-  s.add(integer_key("solver.max_iterations", "pseudo-time iterations at most", 2000));
+  s.add(integer_key("solver.max_iterations", "pseudo-time iterations at most", 2000)).range(1, 100000000);
   s.add(real_key("solver.residual_drop", "stop when the continuity residual dropped by this factor", "",
                  1e-10))
       .open_range(0.0, 1.0);
   s.add(bool_key("output.vtk", "write <name>.vtm with the flow field", true));
 }
 
+std::uint64_t steady_case_bytes_per_cell(bool viscous) {
+  constexpr std::uint64_t d = sizeof(double), v3 = sizeof(Vec3), q = 5 * d;
+  // StructuredBlock: nodes, face vectors and face centres in 3 directions,
+  // swept volumes in 3, volume, centre (structured_block.hpp)
+  const std::uint64_t geometry = v3 + 3 * v3 + 3 * v3 + 3 * d + d + v3;
+  // Residual: U_r, face fluxes in 3 directions; viscous: 18 gradient weights per
+  // face in 3 directions (residual.cpp)
+  const std::uint64_t residual = d + 3 * q + (viscous ? 3 * 18 * d : 0);
+  // solve_steady: q, r, last good state, RK stage start q0; dt; AdiSolver: ΔQ and
+  // the 5x5 diagonal block D (adi.cpp)
+  const std::uint64_t solver = 4 * q + d + q + 25 * d;
+  // output: 12 derived values per cell (output_fields)
+  const std::uint64_t output = 12 * d;
+  return geometry + residual + solver + output;
+}
+
 namespace {
 
 MultiblockGrid make_grid(const CaseFile& c) {
   const std::string gen = c.string("grid.generator");
+  // In range by the schema. A channel or plate grid needs two cells in each
+  // in-plane direction: with one, no face has a real cell on both sides, the
+  // MUSCL stencil (i-2 .. i+1) is all boundary state and the "solution" is set
+  // by the boundary conditions alone (it reported 0 iterations and exit 0).
+  const bool in_plane_two = gen == "bump_channel" || gen == "flat_plate";
   auto count = [&](const std::string& key) {
     const long v = c.integer(key);
-    if (v < 1 || v > 100000) c.fail(key, "must be an integer in [1, 100000]");
+    if (in_plane_two && key != "grid.nk" && v < 2)
+      c.fail(key, fmt::format("grid.generator = \"{}\" needs at least 2 cells in i and j (the MUSCL stencil)",
+                              gen));
     return static_cast<int>(v);
   };
+  if (gen != "plot3d") {
+    // ghost layers included, as the blocks allocate them; flat_plate adds ni/4 upstream cells
+    const long ni = c.integer("grid.ni") + (gen == "flat_plate" ? std::max(2L, c.integer("grid.ni") / 4) : 0);
+    const std::uint64_t cells =
+        checked_product({static_cast<std::uint64_t>(ni + 2 * kGhost),
+                         static_cast<std::uint64_t>(c.integer("grid.nj") + 2 * kGhost),
+                         static_cast<std::uint64_t>(c.integer("grid.nk") + 2 * kGhost)},
+                        "[grid] cell count");
+    const std::uint64_t per_cell = steady_case_bytes_per_cell(!c.boolean("flow.inviscid"));
+    require_memory(
+        checked_product({cells, per_cell}, "[grid] memory"),
+        fmt::format("{}: [grid] {} x {} x {} cells ({} cells with ghosts x {} bytes each)", c.file().string(),
+                    ni, c.integer("grid.nj"), c.integer("grid.nk"), cells, per_cell));
+  }
   if (gen == "box") {
     BoxSpec b;
     b.ni = count("grid.ni");
@@ -169,9 +209,7 @@ MultiblockGrid make_grid(const CaseFile& c) {
 
 FluidSteadySetup read_fluid_steady_case(const CaseFile& c) {
   FluidSteadySetup s;
-  s.conditions.mach = c.real("flow.mach");
-  if (!(s.conditions.mach > 0.0) || !std::isfinite(s.conditions.mach))
-    c.fail("flow.mach", "must be > 0 (the solver is non-dimensionalised with M_inf)");
+  s.conditions.mach = c.real("flow.mach");  // > 0 by the schema: the solver is scaled with M_inf
   s.conditions.reynolds =
       c.boolean("flow.inviscid") ? std::numeric_limits<double>::infinity() : c.real("flow.reynolds");
   s.conditions.prandtl = c.real("flow.prandtl");

@@ -12,6 +12,8 @@
 // Outputs: <name>.vtm + <name>_<b>.vts (p, velocity, T, rho, Mach, Cp, vorticity) and
 // <name>_residual.csv; a diverging run writes <name>_last_good.vtm before failing.
 
+#include <cstdint>
+
 #include "core/case_file.hpp"
 #include "core/case_schema.hpp"
 #include "fluid/flow_conditions.hpp"
@@ -22,6 +24,11 @@
 #include "io/output_dir.hpp"
 
 namespace fsi::fluid {
+
+/// Heap bytes per cell (ghost layers included) of a steady fluid case: grid
+/// metrics, residual work arrays, solver states and output, from the data
+/// structures that hold them. For the memory check before a grid is built.
+std::uint64_t steady_case_bytes_per_cell(bool viscous);
 
 void declare_fluid_steady_case(CaseSchema& schema);
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <fstream>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -17,6 +18,29 @@ OutputDir::~OutputDir() {
   if (!committed_ && !names_.empty())
     log::warn("run did not finish; partial output kept in {} (earlier results in {} untouched)",
               staging_.string(), dir_.string());
+}
+
+void OutputDir::check_writable() const {
+  std::vector<fs::path> created;  // innermost last
+  for (fs::path p = staging_; !p.empty() && !fs::exists(p); p = p.parent_path()) {
+    created.insert(created.begin(), p);
+    if (p == p.parent_path()) break;
+  }
+  const auto undo = [&] {
+    std::error_code ignored;
+    for (auto it = created.rbegin(); it != created.rend(); ++it) fs::remove(*it, ignored);
+  };
+  std::error_code ec;
+  fs::create_directories(staging_, ec);
+  if (ec) {
+    undo();
+    throw InputError(fmt::format("{}: cannot create the output folder: {}", dir_.string(), ec.message()));
+  }
+  const fs::path probe = staging_ / ".write_test";
+  const bool ok = static_cast<bool>(std::ofstream(probe) << "probe\n");
+  fs::remove(probe, ec);
+  undo();
+  if (!ok) throw InputError(fmt::format("{}: the output folder is not writable", dir_.string()));
 }
 
 fs::path OutputDir::file(const std::string& name) {

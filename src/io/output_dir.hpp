@@ -16,6 +16,10 @@ class OutputDir {
   OutputDir(const OutputDir&) = delete;
   OutputDir& operator=(const OutputDir&) = delete;
 
+  /// Throws InputError when the folder cannot be created or written (checked by
+  /// creating and removing a probe file in the staging area; folders it had to
+  /// create are removed again). Call before computing anything.
+  void check_writable() const;
   /// Path to write `name` (relative, may contain sub-folders) in the staging area.
   std::filesystem::path file(const std::string& name);
   /// Moves every staged file into the final folder (replacing same-named files).

@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
+#include <limits>
 #include <numbers>
 
 #include "core/error.hpp"
@@ -48,6 +50,13 @@ struct GridNames {
 /// Structured grid of nu x nv cells mapped by `x(i, j)`; node (i, j) has index i + j (nu + 1).
 TriMesh grid(int nu, int nv, Diagonal diag, const std::function<Vec3(int, int)>& x, const GridNames& g,
              std::string source) {
+  // Node and triangle indices are int: refuse counts they cannot hold before
+  // allocating (64-bit products cannot overflow for int factors).
+  const auto nodes = static_cast<std::int64_t>(nu + 1) * (nv + 1);
+  const auto triangles = 2 * static_cast<std::int64_t>(nu) * nv;
+  if (std::max(nodes, triangles) > std::numeric_limits<int>::max())
+    throw InputError(fmt::format("{}: {} x {} cells give {} nodes and {} triangles; at most {} are supported",
+                                 source, nu, nv, nodes, triangles, std::numeric_limits<int>::max()));
   TriMesh m;
   m.source = std::move(source);
   const auto id = [nu](int i, int j) { return i + j * (nu + 1); };

@@ -4,12 +4,14 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <limits>
 #include <memory>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "core/memory_budget.hpp"
 #include "io/csv_writer.hpp"
 #include "io/gmsh_reader.hpp"
 #include "io/surface_mesher.hpp"
@@ -173,6 +175,18 @@ io::TriMesh build_case_mesh(const CaseFile& c) {
   p.nx = static_cast<int>(c.integer("mesh.nx"));
   p.ny = static_cast<int>(c.integer("mesh.ny"));
   p.diagonal = io::parse_diagonal(c.string("mesh.diagonal"));
+  // Lower bound of the memory a plate case needs, per node: 6 dofs coupled to
+  // itself and 6 neighbours (7 x 36 stiffness entries of 8 + 4 bytes in a
+  // compressed-column matrix), at least as much again in the sparse factor,
+  // plus the mesh (coordinates, two triangles, tag).
+  constexpr std::uint64_t kBytesPerNode = 2 * 7 * 36 * (8 + 4) + 24 + 2 * 12 + 4;
+  const std::uint64_t nodes = checked_product(
+      {static_cast<std::uint64_t>(p.nx) + 1, static_cast<std::uint64_t>(p.ny) + 1}, "[mesh] node count");
+  require_memory(
+      checked_product({nodes, kBytesPerNode}, "[mesh] memory"),
+      fmt::format("{}: [mesh] plate {} x {} ({} nodes x at least {} bytes for the stiffness matrix and "
+                  "its factor)",
+                  c.file().string(), p.nx, p.ny, nodes, kBytesPerNode));
   io::TriMesh m = io::make_plate(p);
   m.source = fmt::format("{} [mesh] plate {}x{}", c.file().string(), p.nx, p.ny);
   return m;

@@ -1,3 +1,4 @@
 fsi_add_test(test_rotation SOURCES test_rotation.cpp LABELS unit TIMEOUT 60)
 fsi_add_test(test_case_file SOURCES test_case_file.cpp LABELS unit TIMEOUT 60)
 fsi_add_test(test_parallel_errors SOURCES test_parallel_errors.cpp LABELS unit TIMEOUT 60)
+fsi_add_test(test_memory_budget SOURCES test_memory_budget.cpp LABELS unit TIMEOUT 60)

@@ -3,13 +3,18 @@
 // with the failing cell and hands back the last good state.
 #include <gtest/gtest.h>
 
+#include <malloc.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
 #include "core/error.hpp"
+#include "fluid/adi.hpp"
 #include "fluid/boundary_conditions.hpp"
 #include "fluid/fluid_case.hpp"
 #include "fluid/grid_generators.hpp"
+#include "fluid/local_time_step.hpp"
 #include "fluid/steady_solver.hpp"
 
 using namespace fsi::fluid;
@@ -159,4 +164,44 @@ TEST(FluidCase, RunWritesFlowFieldAndResidualHistory) {
   EXPECT_TRUE(fs::exists(dir / "bump_0.vts"));
   EXPECT_TRUE(fs::exists(dir / "bump_residual.csv"));
   fs::remove_all(dir);
+}
+
+// The memory estimate that guards against too-large grids, against the heap the
+// pieces of a viscous ADI run actually take (glibc's in-use bytes, mmapped
+// blocks included). Within 25%: the estimate leaves out what is O(surface)
+// (boundary patches, ADI line buffers) and the node layer one past the cells.
+TEST(FluidCase, MemoryEstimateMatchesTheHeapARunUses) {
+  FlowConditions fc;
+  fc.mach = 0.3;
+  fc.reynolds = 100.0;
+  const FreeStream fs = make_free_stream(fc);
+  const auto heap = [] {
+    const struct mallinfo2 m = mallinfo2();
+    return static_cast<double>(m.uordblks + m.hblkhd);
+  };
+  const double before = heap();
+  double used = 0.0, cells = 0.0;
+  {
+    BumpChannelSpec b;
+    b.ni = 48;
+    b.nj = 32;
+    b.nk = 8;
+    const MultiblockGrid g = bump_channel(b);
+    const BoundaryConditions bcs(g, fs);
+    Residual res(g, fs.gas, SpatialOptions{});
+    FlowField q(g, fs.primitive), r(g, fs.primitive), last_good(g, fs.primitive), q0(g, fs.primitive);
+    bcs.apply(g, q);
+    res.evaluate(q, r);
+    std::vector<Field> dt;
+    local_time_steps(res, q, 1.0, dt);
+    AdiSolver adi(res, bcs);
+    adi.step(q, r, dt);
+    const auto out = output_fields(g, q, fs);
+    used = heap() - before;
+    cells = static_cast<double>((b.ni + 4) * (b.nj + 4) * (b.nk + 4));
+  }
+  const double estimate = static_cast<double>(steady_case_bytes_per_cell(true)) * cells;
+  std::printf("heap used %.0f bytes per cell, estimate %.0f\n", used / cells, estimate / cells);
+  EXPECT_GT(estimate, 0.8 * used);
+  EXPECT_LT(estimate, 1.25 * used);
 }

@@ -369,3 +369,18 @@ TEST(Mesher, RejectsBadParameters) {
 }
 
 }  // namespace
+
+// Node and triangle indices are int: 100000 x 100000 cells (each count in range)
+// give 1e10 nodes. Refused before any allocation (it ran into the index
+// overflow and std::bad_alloc after taking gigabytes).
+TEST(Mesher, RefusesMoreNodesThanIndicesHold) {
+  expect_input_error([] { fsi::io::make_plate({.lx = 1, .ly = 1, .nx = 100000, .ny = 100000}); },
+                     "10000200001 nodes");
+  expect_input_error(
+      [] {
+        fsi::io::SphereParams p;
+        p.n_polar = p.n_azimuth = 50000;
+        fsi::io::make_spherical_cap(p);
+      },
+      "at most 2147483647");
+}
