@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -264,7 +265,13 @@ struct Reader {
       }
       for (long i = 0; i < n; ++i) {
         Vec3 x;
-        for (int k = 0; k < 3; ++k) x[k] = tok.real("node coordinate", s);
+        for (int k = 0; k < 3; ++k) {
+          x[k] = tok.real("node coordinate", s);
+          if (!std::isfinite(x[k]))
+            throw InputError(
+                fmt::format("{}: line {}: $Nodes: node {}: coordinate {} = {} is not a finite number", file,
+                            tok.last_line(), tags[i].first, "xyz"[k], x[k]));
+        }
         if (parametric == 1)
           for (long k = 0; k < dim; ++k) tok.real("parametric coordinate", s);
         const auto [t, line] = tags[i];
@@ -357,13 +364,22 @@ struct Reader {
     if (!have_nodes) throw InputError(fmt::format("{}: no $Nodes section", file));
     if (!have_elements) throw InputError(fmt::format("{}: no $Elements section", file));
     if (triangles.empty()) {
-      std::string others;
+      std::vector<std::string> held;
+      const auto count = [](std::size_t n, const char* one) {
+        return fmt::format("{} {}{}", n, one, n == 1 ? "" : "s");
+      };
+      if (!lines.empty()) held.push_back(count(lines.size(), "line") + " (type 1)");
+      if (!points.empty()) held.push_back(count(points.size(), "point") + " (type 15)");
       for (const auto& [type, n] : skipped)
-        others += fmt::format(" {} of type {} ({});", n, type, type_name(type));
+        held.push_back(fmt::format("{} of type {} ({}, not read)", n, type, type_name(type)));
+      std::string what = "no elements";
+      for (std::size_t k = 0; k < held.size(); ++k)
+        what = (k == 0 ? "" : what + (k + 1 == held.size() ? " and " : ", ")) + held[k];
       throw InputError(fmt::format(
-          "{}: line {}: the $Elements section has no 3-node triangles (element type 2);{} "
-          "re-mesh the surface with triangles (gmsh: Mesh.RecombineAll = 0, Mesh.ElementOrder = 1)",
-          file, elements_line, others.empty() ? " it holds no element of a type that is read;" : others));
+          "{}: line {}: the $Elements section holds {} but no 3-node triangles; a shell mesh needs 3-node "
+          "triangles (type 2): re-mesh the surface with triangles (gmsh: Mesh.RecombineAll = 0, "
+          "Mesh.ElementOrder = 1)",
+          file, elements_line, what));
     }
     std::stable_sort(triangles.begin(), triangles.end(),
                      [](const auto& a, const auto& b) { return a.first.tag < b.first.tag; });
@@ -409,6 +425,7 @@ struct Reader {
         throw InputError(fmt::format("{}: line {}: triangle {} repeats a node ({} {} {})", file, e.line,
                                      e.tag, e.nodes[0], e.nodes[1], e.nodes[2]));
       m.triangles.push_back(t);
+      m.triangle_tags.push_back(e.tag);
       for (const long p : phys) {
         const std::string g = group_name(2, p);
         m.element_groups[g].push_back(static_cast<int>(i));

@@ -68,11 +68,12 @@ std::vector<std::unique_ptr<ModelElement>> build_elements(const io::TriMesh& mes
     if (!(a2 > 1e-12 * l2))  // 2A/ℓ² below 1e-12: degenerate to round-off of the coordinates
       throw InputError(
           fmt::format("{}: element {} (nodes {}, {}, {}) is degenerate (area {:.3g}, longest side {:.3g})",
-                      mesh.source, e + 1, t[0] + 1, t[1] + 1, t[2] + 1, 0.5 * a2, std::sqrt(l2)));
+                      mesh.source, io::triangle_tag(mesh, e), io::node_tag(mesh, t[0]),
+                      io::node_tag(mesh, t[1]), io::node_tag(mesh, t[2]), 0.5 * a2, std::sqrt(l2)));
     try {
       elements.push_back(make_cr_opt_dkt(X, section));
     } catch (const InputError& err) {
-      throw InputError(fmt::format("{}: element {}: {}", mesh.source, e + 1, err.what()));
+      throw InputError(fmt::format("{}: element {}: {}", mesh.source, io::triangle_tag(mesh, e), err.what()));
     }
   }
   return elements;

@@ -361,3 +361,42 @@ TEST_F(GmshTest, NoTriangles) {
 }
 
 }  // namespace
+
+namespace {
+
+// A coordinate that parses as a number but is not finite ("nan", "inf") is
+// refused, naming the node tag (issue 8 item 7).
+TEST_F(GmshTest, NonFiniteCoordinate) {
+  for (const std::string bad : {"nan", "inf"}) {
+    const std::string text = replace_line(kSquare, "1 0 0 0.5", bad + " 0 0 0.5");
+    expect_error(*this, write(text), line_of(kSquare, "1 0 0 0.5"), "node 20: coordinate x = " + bad);
+  }
+}
+
+// Only lines and points (which are read, for groups): the message says what the
+// file holds and which type a shell mesh needs (it said "holds no element of a
+// type that is read").
+TEST_F(GmshTest, OnlyLinesAndPoints) {
+  std::string text = replace_line(kSquare, "2 1 2 2", "2 1 2 0");
+  text = replace_line(text, "4 10 30 40", "");
+  text = replace_line(text, "3 10 20 30", "");
+  text = replace_line(text, "2 1 3 1", "");
+  text = replace_line(text, "5 10 20 30 40", "");
+  text = replace_line(text, "4 5 1 5", "3 2 1 5");
+  expect_error(*this, write(text), line_of(kSquare, "$Elements"), "1 line (type 1) and 1 point (type 15)");
+  expect_error(*this, write(text), line_of(kSquare, "$Elements"),
+               "a shell mesh needs 3-node triangles (type 2)");
+}
+
+// Triangles keep their gmsh element tags, so that later messages (a degenerate
+// element, a non-finite force) can name the element as the file does.
+TEST_F(GmshTest, TriangleTagsAreKept) {
+  const TriMesh m = fsi::io::read_gmsh(write(kSquare));
+  EXPECT_EQ(m.triangle_tags, (std::vector<long>{3, 4}));
+  EXPECT_EQ(fsi::io::triangle_tag(m, 1), 4);
+  TriMesh generated = m;
+  generated.triangle_tags.clear();
+  EXPECT_EQ(fsi::io::triangle_tag(generated, 1), 2);  // no file: 1-based position
+}
+
+}  // namespace

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "core/error.hpp"
 #include "io/output_dir.hpp"
@@ -135,6 +136,30 @@ TEST(StaticCase, ValueWithoutPrescribedType) {
   const auto [msg, written] = run(replace(kGood, "group = \"xmin\"", "group = \"xmin\"\nuz = 0.1"));
   EXPECT_NE(msg.find("bc[1].uz"), std::string::npos) << msg;
   EXPECT_NE(msg.find("prescribed"), std::string::npos) << msg;
+  EXPECT_FALSE(written);
+}
+
+}  // namespace
+
+namespace {
+
+// A degenerate triangle in a gmsh mesh is named by its gmsh element and node
+// tags, not by its position in the file (issue 8 item 7).
+TEST(StaticCase, DegenerateGmshTriangleIsNamedByItsTags) {
+  const fs::path mesh = fs::temp_directory_path() / "fsi_test_static_case_degenerate.msh";
+  std::ofstream(mesh)
+      << "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$PhysicalNames\n1\n1 1 \"xmin\"\n$EndPhysicalNames\n"
+         "$Entities\n0 1 1 0\n1 0 0 0 0 1 0 1 1 0\n1 0 0 0 1 1 0 0 0\n$EndEntities\n"
+         "$Nodes\n2 4 11 14\n1 1 0 2\n11\n12\n0 0 0\n0 1 0\n2 1 0 2\n13\n14\n1 0 0\n2 0 0\n$EndNodes\n"
+         "$Elements\n2 3 100 102\n1 1 1 1\n100 11 12\n2 1 2 2\n101 11 13 14\n102 11 13 12\n"
+         "$EndElements\n";
+  std::string text =
+      replace(kGood, "lx = 4.0", "type = \"gmsh\"\nfile = \"" + mesh.filename().string() + "\"");
+  text = replace(text, "[[load]]\ntype = \"line\"\ngroup = \"xmax\"\nvalue = [0.0, 0.0, 0.5]\n", "");
+  text = replace(text, "[[output.point]]\nname = \"tip\"\ngroup = \"xmax\"\n", "");
+  const auto [msg, written] = run(text);
+  fs::remove(mesh);
+  EXPECT_NE(msg.find("element 101 (nodes 11, 13, 14) is degenerate"), std::string::npos) << msg;
   EXPECT_FALSE(written);
 }
 
