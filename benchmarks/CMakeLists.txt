@@ -14,3 +14,22 @@ fsi_add_benchmark(bench_model SOURCES bench_model.cpp LIBS fsi_structure)
 fsi_add_benchmark(bench_shell_dynamics SOURCES bench_shell_dynamics.cpp LIBS fsi_structure fsi_io)
 # fluid floor: residual, ADI update, pseudo-time iteration
 fsi_add_benchmark(bench_fluid SOURCES bench_fluid.cpp LIBS fsi_fluid)
+
+# Smoke test of every program (label `regression`): the quick set of each runs
+# for one iteration (min time 0), so a benchmark that no longer builds, crashes
+# or throws is found by ctest. No timing is asserted.
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/quick.txt _quick REGEX "^[a-z]")
+set(_covered "")
+foreach(_line IN LISTS _quick)
+  string(REGEX MATCH "^([a-z_0-9]+) +(.+)$" _m "${_line}")
+  set(_prog ${CMAKE_MATCH_1})
+  add_test(NAME ${_prog}_runs COMMAND ${_prog} --benchmark_min_time=0 "--benchmark_filter=${CMAKE_MATCH_2}")
+  set_tests_properties(${_prog}_runs PROPERTIES LABELS "regression" TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=2")
+  list(APPEND _covered ${_prog})
+endforeach()
+get_property(_all DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
+foreach(_t IN LISTS _all)
+  if(_t MATCHES "^bench_" AND NOT _t IN_LIST _covered)
+    message(FATAL_ERROR "benchmarks/quick.txt has no line for ${_t}")
+  endif()
+endforeach()

@@ -10,12 +10,15 @@
 #   libfmt-dev           string formatting in the logger and reports
 #   libgtest-dev         GoogleTest (verification suite)
 #   libbenchmark-dev     Google Benchmark (benchmarks/)
+#   libbenchmark-tools   its compare.py (U test against a stored baseline: scripts/bench.sh)
 #   cmake g++ make       build
 #   python3 python3-matplotlib  plotting scripts in validation/
+#   python3-numpy python3-scipy  compare.py's U test (libbenchmark-tools does not pull them in)
 set -euo pipefail
 
 packages=(cmake g++ make pkg-config libeigen3-dev libsuitesparse-dev libcli11-dev
-  libtomlplusplus-dev libspectra-dev libfmt-dev libgtest-dev libbenchmark-dev python3 python3-matplotlib)
+  libtomlplusplus-dev libspectra-dev libfmt-dev libgtest-dev libbenchmark-dev libbenchmark-tools python3 python3-matplotlib
+  python3-numpy python3-scipy)
 
 missing=()
 for p in "${packages[@]}"; do
