@@ -1,5 +1,7 @@
 #include "structure/sparse_assembler.hpp"
 
+#include "core/parallel_errors.hpp"
+
 #include <algorithm>
 #include <exception>
 #include <stdexcept>
@@ -106,20 +108,13 @@ void SparseAssembler::for_each_element(const std::function<void(int)>& body, boo
   for (int c = 0; c < num_colours(); ++c) {
     const int begin = colour_offsets_[c];
     const int end = colour_offsets_[c + 1];
-    std::exception_ptr failure;  // an exception may not leave an OpenMP region: keep the first, rethrow
+    ParallelErrors errors;  // an exception may not leave an OpenMP region: keep the first, rethrow
     // Small colours run serially: a team barrier costs more than a few hundred
     // element evaluations, and far more on an oversubscribed machine.
     const bool par = parallel && end - begin >= min_parallel_;
 #pragma omp parallel for schedule(dynamic, 16) if (par)
-    for (int k = begin; k < end; ++k) {
-      try {
-        body(colour_elements_[k]);
-      } catch (...) {
-#pragma omp critical(fsi_assembler_failure)
-        if (!failure) failure = std::current_exception();
-      }
-    }
-    if (failure) std::rethrow_exception(failure);
+    for (int k = begin; k < end; ++k) errors.run([&] { body(colour_elements_[k]); });
+    errors.rethrow();
   }
 }
 

@@ -7,6 +7,7 @@
 #include <random>
 #include <set>
 
+#include "core/error.hpp"
 #include "support/report.hpp"
 
 namespace {
@@ -105,6 +106,27 @@ TEST(SparseAssembler, ColoursShareNoEquation) {
 
 TEST(SparseAssembler, RejectsOutOfRangeEquation) {
   EXPECT_THROW(SparseAssembler({{0, 5}}, 3), std::invalid_argument);
+}
+
+// Failure injection into the element loop (an OpenMP region): an element that
+// throws (as a NaN-state check in an element does) must reach the caller with
+// its own exception, on the serial and the threaded path, not std::terminate.
+TEST(SparseAssembler, ElementFailureInsideTheParallelLoopReachesTheCaller) {
+  const RandomMesh m = make_mesh(60, 400, 7);
+  SparseAssembler a(m.dofs, m.n);
+  a.set_min_parallel_colour(1);
+  for (bool parallel : {false, true}) {
+    try {
+      a.for_each_element(
+          [&](int e) {
+            if (e == 123) throw fsi::NumericalError("element 123: non-finite force");
+          },
+          parallel);
+      ADD_FAILURE() << "the failure of element 123 was lost";
+    } catch (const fsi::NumericalError& e) {
+      EXPECT_STREQ(e.what(), "element 123: non-finite force");
+    }
+  }
 }
 
 }  // namespace
