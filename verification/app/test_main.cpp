@@ -22,10 +22,11 @@ struct Result {
 };
 
 // Runs `fsi <args>` with stdout and stderr captured. The address space is
-// capped (ulimit -v, 4 GiB) so that a regression to "allocate first" fails
-// with bad_alloc instead of exhausting a shared machine.
+// capped (ulimit -v, 4 GiB; not under the sanitizers, see CMakeLists.txt) so
+// that a regression to "allocate first" fails with bad_alloc instead of
+// exhausting a shared machine.
 Result fsi(const std::string& args) {
-  const std::string cmd = "ulimit -v 4194304; " FSI_EXECUTABLE " " + args + " 2>&1";
+  const std::string cmd = "ulimit -v " FSI_ADDRESS_LIMIT "; " FSI_EXECUTABLE " " + args + " 2>&1";
   Result r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;

@@ -200,6 +200,8 @@ TEST(FluidCase, MemoryEstimateMatchesTheHeapARunUses) {
     used = heap() - before;
     cells = static_cast<double>((b.ni + 4) * (b.nj + 4) * (b.nk + 4));
   }
+  // AddressSanitizer replaces malloc and glibc's counters stay at zero: nothing to compare
+  if (used <= 0.0) GTEST_SKIP() << "the allocator does not report its in-use bytes (sanitizer build?)";
   const double estimate = static_cast<double>(steady_case_bytes_per_cell(true)) * cells;
   std::printf("heap used %.0f bytes per cell, estimate %.0f\n", used / cells, estimate / cells);
   EXPECT_GT(estimate, 0.8 * used);
