@@ -3,6 +3,7 @@ add_library(fsi_core STATIC
   case_schema.cpp
   heap_tuning.cpp
   log.cpp
+  memory_budget.cpp
   progress.cpp
   rotation.cpp
 )

@@ -52,19 +52,23 @@ void AdiSolver::step(FlowField& q, const FlowField& r, const std::vector<Field>&
     const auto n = lay.counts();
     // D = VΓ/Δτ (seed eq. 1: preconditioned pseudo-time term) + a₂V/Δt ∂W/∂Q (dual
     // time: the derivative of the physical-time term a₂V^{n+1}W/Δt of R*), X = −R.
+    ParallelErrors diag_errors;
 #pragma omp parallel for collapse(2) schedule(static) if (parallel_worthwhile(lay))
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)
-        for (int i = 0; i < n[0]; ++i) {
-          const std::ptrdiff_t c = lay.index(i, j, k);
-          const double v = blk.volumes()[static_cast<std::size_t>(c)];
-          auto dc = Eigen::Map<Mat5>(db + 25 * c);
-          dc = (v / dt[static_cast<std::size_t>(b)].cell(c)[0]) *
-               preconditioning_matrix(cell_q(qb, c), ur.cell(c)[0], gas);
-          if (time_coefficient > 0.0)
-            dc += (time_coefficient * v) * conservative_jacobian(cell_q(qb, c), gas);
-          cell_q(xb, c) = -cell_q(r.block(b), c);
-        }
+        diag_errors.run([&] {
+          for (int i = 0; i < n[0]; ++i) {
+            const std::ptrdiff_t c = lay.index(i, j, k);
+            const double v = blk.volumes()[static_cast<std::size_t>(c)];
+            auto dc = Eigen::Map<Mat5>(db + 25 * c);
+            dc = (v / dt[static_cast<std::size_t>(b)].cell(c)[0]) *
+                 preconditioning_matrix(cell_q(qb, c), ur.cell(c)[0], gas);
+            if (time_coefficient > 0.0)
+              dc += (time_coefficient * v) * conservative_jacobian(cell_q(qb, c), gas);
+            cell_q(xb, c) = -cell_q(r.block(b), c);
+          }
+        });
+    diag_errors.rethrow();  // preconditioning_matrix refuses a non-finite or non-positive U_r
     for (int d = 0; d < 3; ++d) {
       const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
       const std::ptrdiff_t s = lay.stride(d);
@@ -152,6 +156,7 @@ void AdiSolver::step(FlowField& q, const FlowField& r, const std::vector<Field>&
     }
     // Q += ΔQ with a positivity safeguard.
     Field& qw = q.block(b);
+    // arithmetic on stored doubles only: nothing in this loop can throw
 #pragma omp parallel for collapse(2) schedule(static) if (parallel_worthwhile(lay))
     for (int k = 0; k < n[2]; ++k)
       for (int j = 0; j < n[1]; ++j)

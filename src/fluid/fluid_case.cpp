@@ -20,10 +20,10 @@ void declare_fluid_steady_case(CaseSchema& s) {
   s.add(string_key("numerics.scheme", "pseudo-time scheme", "adi", {"adi", "rk"}));
   s.add(real_key("numerics.cfl", "final pseudo-time CFL", "", 5.0)).positive();
   s.add(real_key("numerics.cfl_start", "initial CFL (geometric ramp)", "", 1.0)).positive();
-  s.add(integer_key("numerics.cfl_ramp", "iterations of the CFL ramp", 50));
-  s.add(integer_key("numerics.rk_stages", "stages of the explicit scheme", 4));
+  s.add(integer_key("numerics.cfl_ramp", "iterations of the CFL ramp", 50)).range(0, 100000000);
+  s.add(integer_key("numerics.rk_stages", "stages of the explicit scheme", 4)).range(1, 6);
 
-  s.add(integer_key("solver.max_iterations", "pseudo-time iterations at most", 2000));
+  s.add(integer_key("solver.max_iterations", "pseudo-time iterations at most", 2000)).range(1, 100000000);
   s.add(real_key("solver.residual_drop", "stop when the continuity residual dropped by this factor", "",
                  1e-10))
       .open_range(0.0, 1.0);
@@ -33,7 +33,7 @@ void declare_fluid_steady_case(CaseSchema& s) {
 FluidSteadySetup read_fluid_steady_case(const CaseFile& c) {
   FluidSteadySetup s;
   s.conditions = read_flow_conditions(c);
-  s.grid = read_grid(c);
+  s.grid = read_grid(c, fluid_case_bytes_per_cell(!c.boolean("flow.inviscid"), false));
   s.spatial = read_spatial_options(c);
   s.steady.scheme = c.string("numerics.scheme") == "rk" ? PseudoTimeScheme::rk : PseudoTimeScheme::adi;
   s.steady.cfl = c.real("numerics.cfl");

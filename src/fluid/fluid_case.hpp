@@ -9,6 +9,8 @@
 // Outputs: <name>.vtm + <name>_<b>.vts (p, velocity, T, rho, Mach, Cp, vorticity) and
 // <name>_residual.csv; a diverging run writes <name>_last_good.vtm before failing.
 
+#include <cstdint>
+
 #include "core/case_file.hpp"
 #include "core/case_schema.hpp"
 #include "fluid/flow_conditions.hpp"

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "core/memory_budget.hpp"
 #include "fluid/grid_generators.hpp"
 #include "fluid/plot3d.hpp"
 
@@ -16,7 +17,7 @@ constexpr long kMaxCells = 100000;  // per direction: bounds every allocation ma
 }  // namespace
 
 void declare_fluid_input_keys(CaseSchema& s) {
-  s.add(real_key("flow.mach", "free-stream Mach number M", "", std::nullopt)).required();
+  s.add(real_key("flow.mach", "free-stream Mach number M", "", std::nullopt)).required().positive();
   s.add(real_key("flow.reynolds", "Reynolds number based on flow.reference_length", "", 1e4)).positive();
   s.add(bool_key("flow.inviscid", "Euler equations (ignores flow.reynolds)", false));
   s.add(real_key("flow.prandtl", "Prandtl number", "", 0.72)).positive();
@@ -77,13 +78,32 @@ void declare_fluid_input_keys(CaseSchema& s) {
 
 namespace {
 
-MultiblockGrid make_grid_impl(const CaseFile& c) {
+MultiblockGrid make_grid_impl(const CaseFile& c, std::uint64_t bytes_per_cell) {
   const std::string gen = c.string("grid.generator");
+  // In range by the schema. A channel or plate grid needs two cells in each
+  // in-plane direction: with one, no face has a real cell on both sides, the
+  // MUSCL stencil (i-2 .. i+1) is all boundary state and the "solution" is set
+  // by the boundary conditions alone (it reported 0 iterations and exit 0).
+  const bool in_plane_two = gen == "bump_channel" || gen == "flat_plate";
   auto count = [&](const std::string& key) {
     const long v = c.integer(key);
-    if (v < 1 || v > kMaxCells) c.fail(key, fmt::format("must be an integer in [1, {}]", kMaxCells));
+    if (in_plane_two && key != "grid.nk" && v < 2)
+      c.fail(key, fmt::format("grid.generator = \"{}\" needs at least 2 cells in i and j (the MUSCL stencil)",
+                              gen));
     return static_cast<int>(v);
   };
+  if (gen != "plot3d") {
+    // ghost layers included, as the blocks allocate them; flat_plate adds ni/4 upstream cells
+    const long ni = c.integer("grid.ni") + (gen == "flat_plate" ? std::max(2L, c.integer("grid.ni") / 4) : 0);
+    const long nk = gen == "cylinder" ? 1L : c.integer("grid.nk");
+    const std::uint64_t cells = checked_product({static_cast<std::uint64_t>(ni + 2 * kGhost),
+                                                 static_cast<std::uint64_t>(c.integer("grid.nj") + 2 * kGhost),
+                                                 static_cast<std::uint64_t>(nk + 2 * kGhost)},
+                                                "[grid] cell count");
+    require_memory(checked_product({cells, bytes_per_cell}, "[grid] memory"),
+                   fmt::format("{}: [grid] {} x {} x {} cells ({} cells with ghosts x {} bytes each)",
+                               c.file().string(), ni, c.integer("grid.nj"), nk, cells, bytes_per_cell));
+  }
   if (gen == "box") {
     BoxSpec b;
     b.ni = count("grid.ni");
@@ -177,15 +197,32 @@ MultiblockGrid make_grid_impl(const CaseFile& c) {
 
 }  // namespace
 
-MultiblockGrid read_grid(const CaseFile& c) {
-  return make_grid_impl(c);
+std::uint64_t fluid_case_bytes_per_cell(bool viscous, bool unsteady) {
+  constexpr std::uint64_t d = sizeof(double), v3 = sizeof(Vec3), q = 5 * d;
+  // StructuredBlock: nodes, face vectors and face centres in 3 directions,
+  // swept volumes in 3, volume, centre (structured_block.hpp)
+  const std::uint64_t geometry = v3 + 3 * v3 + 3 * v3 + 3 * d + d + v3;
+  // Residual: U_r, face fluxes in 3 directions; viscous: 18 gradient weights per
+  // face in 3 directions (residual.cpp)
+  const std::uint64_t residual = d + 3 * q + (viscous ? 3 * 18 * d : 0);
+  // solve_steady: q, r, last good state, RK stage start q0; dt; AdiSolver: ΔQ and
+  // the 5x5 diagonal block D (adi.cpp)
+  const std::uint64_t solver = 4 * q + d + q + 25 * d;
+  // dual time (dual_time.hpp, grid_motion.hpp): W^n, W^{n-1}, the committed state,
+  // node positions at n and n-1, face grid speeds in 3 directions
+  const std::uint64_t time = unsteady ? 3 * q + 2 * v3 + 3 * d : 0;
+  // output: 12 derived values per cell (output_fields)
+  const std::uint64_t output = 12 * d;
+  return geometry + residual + solver + time + output;
+}
+
+MultiblockGrid read_grid(const CaseFile& c, std::uint64_t bytes_per_cell) {
+  return make_grid_impl(c, bytes_per_cell);
 }
 
 FlowConditions read_flow_conditions(const CaseFile& c) {
   FlowConditions fc;
-  fc.mach = c.real("flow.mach");
-  if (!(fc.mach > 0.0) || !std::isfinite(fc.mach))
-    c.fail("flow.mach", "must be > 0 (the solver is non-dimensionalised with M_inf)");
+  fc.mach = c.real("flow.mach");  // > 0 by the schema: the solver is scaled with M_inf
   fc.reynolds =
       c.boolean("flow.inviscid") ? std::numeric_limits<double>::infinity() : c.real("flow.reynolds");
   fc.prandtl = c.real("flow.prandtl");

@@ -10,6 +10,8 @@
 //   [[bc]]     per patch name: isothermal, temperature, pressure (outflow)
 //   [numerics] preconditioning, preconditioning_floor, kappa, limiter, limiter_k, entropy_fix
 
+#include <cstdint>
+
 #include "core/case_file.hpp"
 #include "core/case_schema.hpp"
 #include "fluid/boundary_conditions.hpp"
@@ -24,8 +26,15 @@ void declare_fluid_input_keys(CaseSchema& schema);
 
 /// [flow] → conditions (validated through make_free_stream; InputError naming the file).
 FlowConditions read_flow_conditions(const CaseFile& c);
-/// [grid] → a finalized grid (InputError naming the key).
-MultiblockGrid read_grid(const CaseFile& c);
+/// Heap bytes per cell (ghost layers included) of a fluid case: grid metrics,
+/// residual work arrays, solver states (and the dual-time states when `unsteady`)
+/// and output, from the data structures that hold them. For the memory check
+/// before a grid is built.
+std::uint64_t fluid_case_bytes_per_cell(bool viscous, bool unsteady);
+/// [grid] → a finalized grid (InputError naming the key). A generated grid is
+/// refused before it is built if it needs more than the available memory at
+/// `bytes_per_cell` (fluid_case_bytes_per_cell).
+MultiblockGrid read_grid(const CaseFile& c, std::uint64_t bytes_per_cell);
 /// [numerics] preconditioning, MUSCL and Roe settings.
 SpatialOptions read_spatial_options(const CaseFile& c);
 /// Applies the [[bc]] tables to the patches they name (InputError for an unknown name).

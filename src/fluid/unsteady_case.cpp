@@ -316,7 +316,7 @@ UnsteadyCaseSummary run_fluid_unsteady_case(const CaseFile& c, io::OutputDir& ou
   // ---- input (every check before any output) ----
   const FlowConditions conditions = read_flow_conditions(c);
   const FreeStream fs = make_free_stream(conditions);
-  MultiblockGrid grid = read_grid(c);
+  MultiblockGrid grid = read_grid(c, fluid_case_bytes_per_cell(!c.boolean("flow.inviscid"), true));
   const SpatialOptions spatial = read_spatial_options(c);
   const MotionInput motion = read_motion(c, grid);
   const TimeInput time = read_time(c, motion.frequency);

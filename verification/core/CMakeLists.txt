@@ -5,3 +5,4 @@ fsi_add_test(test_heap_tuning SOURCES test_heap_tuning.cpp LABELS unit TIMEOUT 6
 # Units that had no test of their own (issue 8, item 15).
 fsi_add_test(test_log SOURCES test_log.cpp LABELS unit TIMEOUT 60)
 fsi_add_test(test_progress SOURCES test_progress.cpp LABELS unit TIMEOUT 60)
+fsi_add_test(test_memory_budget SOURCES test_memory_budget.cpp LABELS unit TIMEOUT 60)

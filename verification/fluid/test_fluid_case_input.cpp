@@ -29,7 +29,7 @@ fsi::CaseFile parse(const std::string& text) {
 std::string input_error(const std::string& text) {
   try {
     const auto c = parse(text);
-    (void)read_grid(c);
+    (void)read_grid(c, fluid_case_bytes_per_cell(true, false));
     (void)read_flow_conditions(c);
   } catch (const fsi::InputError& e) {
     return e.what();
@@ -59,7 +59,7 @@ temperature = 1.5
 
 TEST(FluidCaseInput, CylinderGridFromKeys) {
   const auto c = parse(kCylinder);
-  const MultiblockGrid g = read_grid(c);
+  const MultiblockGrid g = read_grid(c, fluid_case_bytes_per_cell(true, false));
   const auto& b = g.block(0);
   EXPECT_EQ(b.ni(), 16);
   EXPECT_EQ(b.nj(), 8);
@@ -104,7 +104,7 @@ TEST(FluidCaseInput, BadValuesAreNamed) {
   EXPECT_NE(with("first_height = 0.05", "first_height = 0").find("grid.first_height"), std::string::npos);
   EXPECT_NE(with("mach = 0.1", "mach = -0.1").find("flow.mach"), std::string::npos);
   const auto c = parse(std::string(kCylinder) + "[[bc]]\nname = \"nowhere\"\n");
-  const MultiblockGrid g = read_grid(c);
+  const MultiblockGrid g = read_grid(c, fluid_case_bytes_per_cell(true, false));
   const FreeStream fs = make_free_stream(read_flow_conditions(c));
   BoundaryConditions bcs(g, fs);
   EXPECT_THROW(apply_bc_tables(c, g, fs, bcs), fsi::InputError);
