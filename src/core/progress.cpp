@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/log.hpp"
@@ -44,6 +45,20 @@ void Progress::update(long step, double residual, const std::string& extra) {
     line = fmt::format("{} step {}  residual {:.3e}  elapsed {}", label_, step, residual,
                        format_duration(elapsed));
   }
+  if (!extra.empty()) line += "  " + extra;
+  log::status(line);
+}
+
+void Progress::update_fraction(long step, double fraction, double residual, const std::string& extra) {
+  const auto now = Clock::now();
+  const bool last = fraction >= 1.0;
+  if (printed_ && !last && std::chrono::duration<double>(now - last_print_).count() < min_interval_) return;
+  printed_ = true;
+  last_print_ = now;
+  const double elapsed = elapsed_seconds();
+  const double eta = fraction > 0.0 ? elapsed * (1.0 - std::min(fraction, 1.0)) / fraction : NAN;
+  std::string line = fmt::format("{} step {} ({:.1f}%)  residual {:.3e}  elapsed {}  ETA {}", label_, step,
+                                 100.0 * fraction, residual, format_duration(elapsed), format_duration(eta));
   if (!extra.empty()) line += "  " + extra;
   log::status(line);
 }

@@ -14,6 +14,11 @@ class Progress {
 
   /// Reports step `step` (1-based) with a residual-like figure; `extra` is appended.
   void update(long step, double residual, const std::string& extra = "");
+  /// Reports the `step`-th completed step (1-based, a plain counter: with step cuts
+  /// the number of steps exceeds the nominal total) when `fraction` (0..1] of the
+  /// work is done (e.g. of the load); the ETA is extrapolated from the fraction, and
+  /// the line prints when the fraction reaches 1 whatever the interval.
+  void update_fraction(long step, double fraction, double residual, const std::string& extra = "");
   /// Final line with the total time.
   void finish(const std::string& extra = "");
 

@@ -193,9 +193,11 @@ StaticResult solve_newton(StaticSystem& system, const NewtonOptions& o, const St
       res.total_iterations += static_cast<int>(rec.iterations.size()) - 1;
       done = lambda;
       res.load_factor = done;
-      progress.update(std::lround(done / nominal),
-                      rec.iterations.empty() ? 0.0 : rec.iterations.back().residual,
-                      fmt::format("λ = {:.4g}, {} iterations", done, rec.iterations.size() - 1));
+      // a counter of converged steps and the load fraction: after a step cut
+      // round(done / nominal) repeated step numbers
+      progress.update_fraction(rec.step, done / target,
+                               rec.iterations.empty() ? 0.0 : rec.iterations.back().residual,
+                               fmt::format("λ = {:.4g}, {} iterations", done, rec.iterations.size() - 1));
       if (on_step) on_step(rec);
       res.steps.push_back(std::move(rec));
       cuts = 0;

@@ -64,3 +64,29 @@ TEST(Progress, PrintsFirstAndLastAndThrottlesBetween) {
   EXPECT_EQ(l[3].find("ETA"), std::string::npos);
   EXPECT_EQ(l[4].rfind("open step 2  residual 2.500e-01", 0), 0u) << l[4];
 }
+
+// Static Newton with step cuts: steps are counted, not rounded from the load
+// fraction (round(λ/Δλ_nominal) printed "step 3" twice after a cut), and the ETA
+// comes from the fraction done.
+TEST(Progress, FractionUpdatesCountStepsAndPrintTheLastFraction) {
+  std::ostringstream out;
+  const auto saved = fsi::log::level();
+  fsi::log::set_sink(out);
+  fsi::log::set_level(fsi::log::Level::info);
+  {
+    fsi::Progress p("static", 4, 0.0);
+    // nominal Δλ = 0.25; the third step was cut in half: λ = 0.25, 0.5, 0.625, 0.75, 1
+    const double lambda[] = {0.25, 0.5, 0.625, 0.75, 1.0};
+    for (long s = 1; s <= 5; ++s) p.update_fraction(s, lambda[s - 1], 0.0);
+  }
+  fsi::log::set_sink(std::cerr);
+  fsi::log::set_level(saved);
+  const auto l = lines(out);
+  ASSERT_EQ(l.size(), 5u) << out.str();
+  for (long s = 1; s <= 5; ++s)
+    EXPECT_EQ(l[static_cast<std::size_t>(s - 1)].rfind("static step " + std::to_string(s) + " (", 0), 0u)
+        << l[static_cast<std::size_t>(s - 1)];
+  EXPECT_NE(l[2].find("(62.5%)"), std::string::npos) << l[2];
+  EXPECT_NE(l[4].find("(100.0%)"), std::string::npos) << l[4];
+  EXPECT_NE(l[4].find("ETA 0.0s"), std::string::npos) << l[4];
+}
