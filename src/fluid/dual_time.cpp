@@ -179,9 +179,7 @@ StepReport DualTimeSolver::iterate() {
                     "to step {}",
                     options_.label, rep.step, rep.time, it, what, loc.text(), step_));
   };
-  auto where = [&]() {
-    return q_.find_inadmissible(grid_).value_or(CellLocation{0, grid_.block(0).name(), -1, -1, -1});
-  };
+  auto where = [&]() { return q_.find_inadmissible(grid_).value_or(q_.fastest_cell(grid_)); };
   for (int it = 0;; ++it) {
     try {
       unsteady_residual(q_, r_);

@@ -53,4 +53,23 @@ std::optional<CellLocation> FlowField::find_non_finite(const MultiblockGrid& gri
   return std::nullopt;
 }
 
+CellLocation FlowField::fastest_cell(const MultiblockGrid& grid) const {
+  CellLocation best{0, grid.block(0).name(), 0, 0, 0};
+  double best_m = -1.0;
+  for (int b = 0; b < grid.block_count(); ++b) {
+    const auto& blk = grid.block(b);
+    for (int k = 0; k < blk.nk(); ++k)
+      for (int j = 0; j < blk.nj(); ++j)
+        for (int i = 0; i < blk.ni(); ++i) {
+          const Vec5 qc = cell_q(block(b), blk.layout().index(i, j, k));
+          const double m = qc.segment<3>(kU).norm() / std::sqrt(qc[kT]);
+          if (m > best_m) {
+            best_m = m;
+            best = CellLocation{b, blk.name(), i, j, k};
+          }
+        }
+  }
+  return best;
+}
+
 }  // namespace fsi::fluid

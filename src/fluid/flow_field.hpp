@@ -57,6 +57,11 @@ class FlowField {
   std::optional<CellLocation> find_inadmissible(const MultiblockGrid& grid) const;
   /// First real cell with a non-finite entry (e.g. of a residual).
   std::optional<CellLocation> find_non_finite(const MultiblockGrid& grid) const;
+  /// Where a failure that left every state admissible (an overflowing flux, a
+  /// singular line pivot) is reported: the real cell with the largest local Mach
+  /// number |u|/sqrt(T) (∝ |u|/c for an ideal gas), where a blow-up shows first.
+  /// Never a ghost cell.
+  CellLocation fastest_cell(const MultiblockGrid& grid) const;
 
  private:
   std::vector<Field> blocks_;

@@ -26,33 +26,6 @@ void validate(const SteadyOptions& o) {
     bad(fmt::format("rk_stages = {}: allowed 1..6", o.rk_stages));
 }
 
-namespace {
-
-/// Where a failure that left every state admissible (e.g. an overflowing flux, a
-/// singular line pivot) is reported: the real cell with the largest local Mach
-/// number |u|/sqrt(T) (∝ |u|/c for an ideal gas), where a blow-up shows first.
-/// Never a ghost cell.
-CellLocation fastest_cell(const MultiblockGrid& grid, const FlowField& q) {
-  CellLocation best{0, grid.block(0).name(), 0, 0, 0};
-  double best_m = -1.0;
-  for (int b = 0; b < grid.block_count(); ++b) {
-    const auto& blk = grid.block(b);
-    for (int k = 0; k < blk.nk(); ++k)
-      for (int j = 0; j < blk.nj(); ++j)
-        for (int i = 0; i < blk.ni(); ++i) {
-          const Vec5 qc = cell_q(q.block(b), blk.layout().index(i, j, k));
-          const double m = qc.segment<3>(kU).norm() / std::sqrt(qc[kT]);
-          if (m > best_m) {
-            best_m = m;
-            best = CellLocation{b, blk.name(), i, j, k};
-          }
-        }
-  }
-  return best;
-}
-
-}  // namespace
-
 SteadyResult solve_steady(const BoundaryConditions& bcs, Residual& residual, FlowField& q,
                           const SteadyOptions& o) {
   validate(o);
@@ -87,7 +60,7 @@ SteadyResult solve_steady(const BoundaryConditions& bcs, Residual& residual, Flo
       residual.evaluate(q, r);
     } catch (const NumericalError& e) {
       const auto bad = q.find_inadmissible(grid);
-      fail(bad.value_or(fastest_cell(grid, q)), it,
+      fail(bad.value_or(q.fastest_cell(grid)), it,
            std::string("residual evaluation failed (") + e.what() + ")" + (bad ? "" : kFastest));
     }
     if (auto bad = r.find_non_finite(grid)) fail(*bad, it, "non-finite residual");
@@ -113,7 +86,7 @@ SteadyResult solve_steady(const BoundaryConditions& bcs, Residual& residual, Flo
         rk.step(q, r, dt);
     } catch (const NumericalError& e) {
       const auto bad = q.find_inadmissible(grid);
-      fail(bad.value_or(fastest_cell(grid, q)), it + 1,
+      fail(bad.value_or(q.fastest_cell(grid)), it + 1,
            std::string("update failed (") + e.what() + ")" + (bad ? "" : kFastest));
     }
     if (auto bad = q.find_inadmissible(grid)) fail(*bad, it + 1, "non-finite or non-positive p/T");

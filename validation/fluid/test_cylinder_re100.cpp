@@ -159,7 +159,7 @@ TEST(CylinderRe100, SheddingAgainstPublishedValuesOnTwoGridsAndTwoTimeSteps) {
   std::vector<Shedding> r;
   for (const auto& c : configs) r.push_back(run(c));
   const Shedding& fine = r.back();
-  // Strouhal: the band 0.164-0.168 (the published fits and 2D computations span
+  // Strouhal: the band 0.164-0.168 of Williamson's fit at Re 100 (the published fits and 2D computations span
   // 0.164-0.1666, data file); with T resolved by 120 steps the time-step error of T is
   // O(dt²) ~ 1e-4 relative.
   EXPECT_TRUE(report_at_least("cylinder Re=100 St (medium, dt 0.05)", "St", fine.strouhal, 0.164));

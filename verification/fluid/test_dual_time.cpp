@@ -172,7 +172,8 @@ TEST(DualTimeGcl, FreestreamOnASinusoidallyDeformingDistortedGrid) {
   BoxSpec s = distorted_spec(6);
   s.jitter = 0.1;
   const FreestreamResult r = freestream_run(test::split_box(s, 1), bubble_deformation(0.06), 50, 0.02);
-  EXPECT_GE(r.volume_change, 0.1);  // the requirement: volumes change by >= 10%
+  EXPECT_GE(r.volume_change, 0.1);  // a deformation the GCL terms must see: volumes change by >= 10% (a test
+                                    // that turns them off shows 2e-2)
   expect_freestream("deforming", r);
 }
 

@@ -1,4 +1,4 @@
-// The fluid_steady case and its input checks: every bad input the issue names is
+// The fluid_steady case and its input checks: every bad input (file, key, value, grid, divergence) is
 // reported with its location (file/key, block/cell), and a diverging run stops
 // with the failing cell and hands back the last good state.
 #include <gtest/gtest.h>

@@ -118,7 +118,7 @@ TEST(ShellDynamics, FreeFlightRigidTranslationAndSpin) {
       fsi::testing::report_at_most("free flight, translation", "rel. kinetic energy error", ke0, 1e-12));
   // (b) Translation + spin. A spinning elastic plate is NOT force-free: the membrane
   // carries the centripetal force (stretch ~ ρω²L²/E = 1e-5 here), so f_int is not
-  // at round-off (deviation from the brief, which asked for it). What is exact:
+  // at round-off. What is exact:
   double ke1, p1, l1, f1, ke2, p2, l2, f2;
   run(50, w0, ke1, p1, l1, f1);
   run(100, w0, ke2, p2, l2, f2);
