@@ -136,7 +136,7 @@ std::vector<Vec3> active_axes(std::span<const Vec3> points, double relative_tole
   Eigen::MatrixX3d centred(static_cast<Eigen::Index>(points.size()), 3);
   for (std::size_t i = 0; i < points.size(); ++i)
     centred.row(static_cast<Eigen::Index>(i)) = (points[i] - mean).transpose();
-  const Eigen::JacobiSVD<Eigen::MatrixX3d> svd(centred, Eigen::ComputeThinV);
+  const Eigen::JacobiSVD<Eigen::MatrixX3d> svd(centred, Eigen::ComputeFullV);  // V is 3 × 3
   const Vec3 s = svd.singularValues();
   std::vector<Vec3> axes;
   for (int k = 0; k < 3; ++k)
