@@ -6,6 +6,8 @@ add_library(fsi_fluid STATIC
   grid_generators.cpp
   plot3d.cpp
   vtk_structured.cpp
+  wing_grid.cpp
+  grid_quality.cpp
   # flow physics kernels of the preconditioned Navier-Stokes equations
   flow_conditions.cpp
   gas.cpp

@@ -9,6 +9,14 @@ fsi_add_test(test_grid_generators SOURCES test_grid_generators.cpp
              LABELS unit TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_plot3d SOURCES test_plot3d.cpp
              LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_wing_grid SOURCES test_wing_grid.cpp
+             LABELS verification TIMEOUT 120 LIBS fsi_fluid)
+# Medium and seed levels (about 0.2 and 0.4 M cells).
+add_test(NAME test_wing_grid_long COMMAND test_wing_grid WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+set_tests_properties(test_wing_grid_long PROPERTIES LABELS "verification;long" TIMEOUT 1800
+                     ENVIRONMENT "OMP_NUM_THREADS=2;FSI_LONG_TESTS=1")
+fsi_add_test(test_grid_quality SOURCES test_grid_quality.cpp
+             LABELS unit TIMEOUT 60 LIBS fsi_fluid)
 
 # Tests of the flow physics kernels.
 fsi_add_test(test_gas SOURCES test_gas.cpp LABELS unit TIMEOUT 60 LIBS fsi_fluid)
