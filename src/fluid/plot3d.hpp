@@ -4,6 +4,13 @@
 //   ni_1 nj_1 nk_1  ni_2 nj_2 nk_2 ...        (node counts)
 //   block 1: all x (i fastest, then j, then k), all y, all z; block 2: ...
 // Values are written with 17 significant digits, so write → read is exact.
+// Also the common Fortran-unformatted binary form of the same file (what
+// structured codes exchange): sequential records, each framed by 4-byte length
+// markers, record 1 = nblocks (int32), record 2 = the 3·nblocks node counts
+// (int32), then one record per block with x, y, z (real*4 or real*8). The reader
+// detects binary vs ASCII, the byte order (from the first record marker, which
+// must be 4) and the precision (from the block record lengths). Every header is
+// checked against the file size before anything is allocated.
 
 #include <filesystem>
 #include <string>
@@ -18,10 +25,28 @@ struct Plot3dBlock {
   std::vector<Vec3> xyz;       // ni·nj·nk nodes, i fastest
 };
 
-/// Throws InputError naming the file and what is missing or malformed (bad
-/// header, non-numeric token, file ending early, trailing data).
-std::vector<Plot3dBlock> read_plot3d(const std::filesystem::path& file);
-void write_plot3d(const std::filesystem::path& file, const std::vector<Plot3dBlock>& blocks);
+enum class Plot3dEncoding { ascii, binary };
+enum class ByteOrder { little, big };
+
+struct Plot3dWriteOptions {
+  Plot3dEncoding encoding = Plot3dEncoding::ascii;
+  ByteOrder byte_order = ByteOrder::little;  // binary only
+  bool single_precision = false;             // binary only: real*4 instead of real*8
+};
+
+/// What read_plot3d found.
+struct Plot3dFileInfo {
+  Plot3dEncoding encoding = Plot3dEncoding::ascii;
+  ByteOrder byte_order = ByteOrder::little;
+  bool single_precision = false;
+};
+
+/// Reads ASCII or binary (detected). Throws InputError naming the file and what
+/// is missing or malformed (bad header, header larger than the file, bad record
+/// markers, non-numeric token, non-finite value, file ending early, trailing data).
+std::vector<Plot3dBlock> read_plot3d(const std::filesystem::path& file, Plot3dFileInfo* info = nullptr);
+void write_plot3d(const std::filesystem::path& file, const std::vector<Plot3dBlock>& blocks,
+                  const Plot3dWriteOptions& options = {});
 
 /// Real nodes of every block of a grid.
 std::vector<Plot3dBlock> plot3d_blocks(const MultiblockGrid& grid);

@@ -1,9 +1,11 @@
-// Verification of fluid/plot3d (exact ASCII round trip, clear errors for
-// truncated or malformed files) and fluid/vtk_structured (files and arrays).
+// Verification of fluid/plot3d (exact ASCII and binary round trips in both byte
+// orders and precisions, clear errors for truncated, oversized or malformed files) and fluid/vtk_structured
+// (files and arrays).
 #include "fluid/plot3d.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -72,6 +74,84 @@ TEST(Plot3d, RoundTripIsExact) {
   ASSERT_EQ(sb.size(), 1u);
   EXPECT_EQ(sb[0].ni(), 3);
   EXPECT_EQ(sb[0].real_nodes(), g.block(0).real_nodes());
+  fs::remove_all(dir);
+}
+
+TEST(Plot3d, BinaryRoundTripInBothByteOrdersAndPrecisions) {
+  const auto dir = temp_dir("binary");
+  const auto blocks = random_blocks();
+  for (ByteOrder order : {ByteOrder::little, ByteOrder::big})
+    for (bool single : {false, true}) {
+      Plot3dWriteOptions o;
+      o.encoding = Plot3dEncoding::binary;
+      o.byte_order = order;
+      o.single_precision = single;
+      const auto file = dir / "g.bin";
+      write_plot3d(file, blocks, o);
+      // File layout: 3 header records + one per block, each framed by two 4-byte markers.
+      std::size_t nodes = 0;
+      for (const auto& b : blocks) nodes += b.xyz.size();
+      EXPECT_EQ(fs::file_size(file),
+                4 + 4 + 4 + 4 + 12 * blocks.size() + 4 + 8 * blocks.size() + 3 * nodes * (single ? 4 : 8));
+      {
+        // The first record marker (4) in the requested byte order.
+        std::ifstream in(file, std::ios::binary);
+        unsigned char m[4];
+        in.read(reinterpret_cast<char*>(m), 4);
+        EXPECT_EQ(m[order == ByteOrder::little ? 0 : 3], 4) << "byte order of the marker";
+      }
+      Plot3dFileInfo info;
+      const auto back = read_plot3d(file, &info);
+      EXPECT_EQ(info.encoding, Plot3dEncoding::binary);
+      EXPECT_EQ(info.byte_order, order);
+      EXPECT_EQ(info.single_precision, single);
+      ASSERT_EQ(back.size(), blocks.size());
+      for (std::size_t b = 0; b < blocks.size(); ++b) {
+        EXPECT_EQ(back[b].ni, blocks[b].ni);
+        EXPECT_EQ(back[b].nj, blocks[b].nj);
+        EXPECT_EQ(back[b].nk, blocks[b].nk);
+        ASSERT_EQ(back[b].xyz.size(), blocks[b].xyz.size());
+        for (std::size_t q = 0; q < blocks[b].xyz.size(); ++q)
+          for (int c = 0; c < 3; ++c) {
+            // Binary is bit-exact: real*8 reproduces the double, real*4 the float it was rounded to.
+            const double expect =
+                single ? static_cast<double>(static_cast<float>(blocks[b].xyz[q][c])) : blocks[b].xyz[q][c];
+            EXPECT_EQ(back[b].xyz[q][c], expect);
+          }
+      }
+    }
+  fs::remove_all(dir);
+}
+
+TEST(Plot3d, HeaderIsCheckedAgainstTheFileSizeBeforeAllocating) {
+  const auto dir = temp_dir("oversized");
+  const auto expect_error = [&](const std::string& content, const std::vector<std::string>& parts) {
+    {
+      std::ofstream out(dir / "big.xyz", std::ios::binary);
+      out << content;
+    }
+    try {
+      read_plot3d(dir / "big.xyz");
+      FAIL() << "accepted a header larger than the file";
+    } catch (const InputError& e) {
+      const std::string w = e.what();
+      for (const auto& p : parts) EXPECT_NE(w.find(p), std::string::npos) << p << " missing in: " << w;
+      EXPECT_NE(w.find("big.xyz"), std::string::npos) << w;
+    }
+  };
+  // Issue 8 item 2: a 14-byte file claiming 1000^3 nodes (bad_alloc before).
+  expect_error("1\n1000 1000 1000", {"header claims", "bytes"});  // 16 bytes
+  expect_error("1 1000 1000 10", {"header claims"});              // 14 bytes
+  // Binary: a valid header claiming 1000^3 nodes with no coordinates behind it.
+  std::string bin;
+  const auto put = [&](std::int32_t v) { bin.append(reinterpret_cast<const char*>(&v), 4); };
+  for (std::int32_t v : {4, 1, 4, 12, 1000, 1000, 1000, 12}) put(v);
+  expect_error(bin, {"truncated"});
+  put(24);
+  put(0);
+  expect_error(bin, {"block 1 record is 24 bytes"});
+  // A 14-byte binary file: cut inside the node-count record.
+  expect_error(bin.substr(0, 14), {"block count 1", "14 bytes"});
   fs::remove_all(dir);
 }
 
