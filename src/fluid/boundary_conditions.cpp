@@ -195,7 +195,7 @@ void BoundaryConditions::apply_patch(const MultiblockGrid& grid, int p, FlowFiel
 void BoundaryConditions::apply(const MultiblockGrid& grid, FlowField& q) const {
   const int np = static_cast<int>(grid.patches().size());
   for (int p = 0; p < np; ++p) apply_patch(grid, p, q);
-  grid.exchange(q.blocks());
+  grid.exchange(q.blocks(), false, kU);  // velocity rotated across rotated periodic pairs
   fill_edge_ghosts(grid, q);
   for (int p = 0; p < np; ++p)
     if (conditions_[static_cast<std::size_t>(p)].kind == BcKind::dirichlet) apply_patch(grid, p, q);

@@ -3,15 +3,19 @@
 #include <fmt/format.h>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "fluid/boundary_conditions.hpp"
 #include "fluid/grid_generators.hpp"
+#include "fluid/grid_quality.hpp"
 #include "fluid/plot3d.hpp"
 #include "fluid/vtk_structured.hpp"
+#include "fluid/wing_grid.hpp"
 #include "io/csv_writer.hpp"
 
 namespace fsi::fluid {
@@ -26,7 +30,10 @@ void declare_fluid_steady_case(CaseSchema& s) {
   s.add(real_key("flow.alpha", "angle of attack (rotation of x towards z)", "deg", 0.0));
   s.add(real_key("flow.beta", "sideslip angle", "deg", 0.0));
 
-  s.add(string_key("grid.generator", "grid source", "box", {"box", "bump_channel", "flat_plate", "plot3d"}));
+  s.add(string_key("grid.generator", "grid source", "box",
+                   {"box", "bump_channel", "flat_plate", "plot3d", "wing"}));
+  s.add(string_key("grid.level", "wing: resolution level (coarse | medium | seed; fluid/wing_grid.hpp)",
+                   "coarse"));
   s.add(integer_key("grid.ni", "cells in i (box, bump_channel; flat_plate: along the plate)", 16));
   s.add(integer_key("grid.nj", "cells in j", 16));
   s.add(integer_key("grid.nk", "cells in k", 1));
@@ -41,14 +48,34 @@ void declare_fluid_steady_case(CaseSchema& s) {
       "grid.box_patches", "box: patch types of i_min, i_max, j_min, j_max, k_min, k_max",
       std::vector<std::string>{"farfield", "farfield", "farfield", "farfield", "farfield", "farfield"}));
   s.add(string_key("grid.file", "plot3d: multi-block whole-grid file (relative to the case file)", ""));
-  s.add(table_array_key("grid.patch", "plot3d: boundary patch (whole block face)"));
+  s.add(table_array_key("grid.patch", "plot3d: boundary patch (a block face or an index range of it)"));
   s.add(integer_key("grid.patch[].block", "block index (0-based)", std::nullopt)).required();
   s.add(string_key("grid.patch[].face", "i_min | i_max | j_min | j_max | k_min | k_max", std::nullopt))
       .required();
   s.add(string_key("grid.patch[].type", "wall | farfield | symmetry | inflow | outflow", std::nullopt))
       .required();
   s.add(string_key("grid.patch[].name", "label used by [[bc]]", ""));
-  s.add(table_array_key("grid.interface", "plot3d: one-to-one interface between two whole block faces"));
+  s.add(real_array_key("grid.patch[].range",
+                       "cell range [lo0, hi0, lo1, hi1) along the face's tangential directions in "
+                       "ascending order (i-face: j, k; j-face: i, k; k-face: i, j); default the whole face",
+                       "", 4));
+  s.add(table_array_key("grid.interface", "plot3d: one-to-one or periodic connection of two face ranges"));
+  s.add(string_key("grid.interface[].name", "label", ""));
+  s.add(string_key("grid.interface[].type", "one-to-one interface or periodic pair", "interface",
+                   {"interface", "periodic"}));
+  s.add(real_array_key("grid.interface[].range_a", "cell range on face_a (as grid.patch[].range)", "", 4));
+  s.add(real_array_key("grid.interface[].range_b", "cell range on face_b", "", 4));
+  s.add(real_array_key("grid.interface[].translation", "periodic: x_b = x_a + translation", "", 3,
+                       std::vector<double>{0.0, 0.0, 0.0}));
+  s.add(real_key("grid.interface[].rotation_angle",
+                 "periodic: x_b = x_a rotated by this angle about rotation_axis through rotation_origin "
+                 "(instead of a translation; velocity components are rotated in the exchange)",
+                 "deg", 0.0))
+      .range(-360.0, 360.0);
+  s.add(real_array_key("grid.interface[].rotation_axis", "periodic: rotation axis (right-hand rule)", "", 3,
+                       std::vector<double>{0.0, 0.0, 1.0}));
+  s.add(real_array_key("grid.interface[].rotation_origin", "periodic: a point on the rotation axis", "", 3,
+                       std::vector<double>{0.0, 0.0, 0.0}));
   s.add(integer_key("grid.interface[].block_a", "first block", std::nullopt)).required();
   s.add(string_key("grid.interface[].face_a", "face of the first block", std::nullopt)).required();
   s.add(integer_key("grid.interface[].block_b", "second block", std::nullopt)).required();
@@ -122,6 +149,13 @@ MultiblockGrid make_grid(const CaseFile& c) {
     b.bump_height = c.real("grid.bump_height") * b.height;
     return bump_channel(b);
   }
+  if (gen == "wing") {
+    try {
+      return wing_grid(wing_level(c.string("grid.level")));
+    } catch (const InputError& e) {
+      c.fail("grid.level", e.what());
+    }
+  }
   if (gen == "flat_plate") {
     FlatPlateSpec p;
     p.ni_plate = count("grid.ni");
@@ -134,7 +168,14 @@ MultiblockGrid make_grid(const CaseFile& c) {
   // plot3d
   c.require("grid.file", "grid.generator = \"plot3d\"");
   MultiblockGrid g;
-  for (auto& b : structured_blocks(read_plot3d(c.path("grid.file")))) g.add_block(std::move(b));
+  try {
+    for (auto& b : structured_blocks(read_plot3d(c.path("grid.file")))) g.add_block(std::move(b));
+  } catch (const InputError& e) {
+    const std::string file = c.path("grid.file").string();
+    const std::string what = e.what();
+    if (what.find(file) != std::string::npos) throw;  // the reader's messages name the file
+    throw InputError(fmt::format("{}: {}", file, what));
+  }
   const auto face_of = [&](const CaseNode& n, const std::string& key) {
     try {
       return parse_face(n.string(key));
@@ -148,7 +189,27 @@ MultiblockGrid make_grid(const CaseFile& c) {
       n.fail(key, fmt::format("the grid has blocks 0..{}", g.block_count() - 1));
     return static_cast<int>(b);
   };
-  for (const auto& p : c.tables("grid.patch")) {
+  // Ranges and their checks (inside the face, no overlap) are the grid's; the
+  // message is prefixed with the entry so that the user finds it.
+  const auto entry_error = [&](const char* table, std::size_t n, const std::string& name,
+                               const InputError& e) {
+    return InputError(fmt::format("{}: [[{}]] entry {}{}: {}", c.file().string(), table, n + 1,
+                                  name.empty() ? "" : fmt::format(" ('{}')", name), e.what()));
+  };
+  const auto range_of = [&](const CaseNode& n, const std::string& key) -> std::optional<PatchRange> {
+    if (!n.has(key)) return std::nullopt;
+    const auto v = n.reals(key);
+    PatchRange r;
+    for (std::size_t q = 0; q < 4; ++q)
+      if (!(v[q] >= 0 && v[q] <= 1e8) || v[q] != std::floor(v[q]))
+        n.fail(key, "entries must be cell indices (integers >= 0): [lo0, hi0, lo1, hi1]");
+    r.lo = {static_cast<int>(v[0]), static_cast<int>(v[2])};
+    r.hi = {static_cast<int>(v[1]), static_cast<int>(v[3])};
+    return r;
+  };
+  const auto patches = c.tables("grid.patch");
+  for (std::size_t n = 0; n < patches.size(); ++n) {
+    const auto& p = patches[n];
     const std::string type = p.string("type");
     try {
       const BcKind kind = bc_kind_from_patch_type(type);
@@ -156,12 +217,51 @@ MultiblockGrid make_grid(const CaseFile& c) {
     } catch (const InputError& e) {
       p.fail("type", e.what());
     }
-    g.add_boundary(block_of(p, "block"), face_of(p, "face"), type, p.string("name"));
+    const auto range = range_of(p, "range");
+    const int block = block_of(p, "block");
+    const Face face = face_of(p, "face");
+    try {
+      g.add_boundary(block, face, type, p.string("name"), range);
+    } catch (const InputError& e) {
+      throw entry_error("grid.patch", n, p.string("name"), e);
+    }
   }
-  for (const auto& i : c.tables("grid.interface"))
-    g.connect(block_of(i, "block_a"), face_of(i, "face_a"), std::nullopt, block_of(i, "block_b"),
-              face_of(i, "face_b"), std::nullopt);
-  g.finalize();
+  const auto interfaces = c.tables("grid.interface");
+  for (std::size_t n = 0; n < interfaces.size(); ++n) {
+    const auto& i = interfaces[n];
+    const auto ra = range_of(i, "range_a");
+    const auto rb = range_of(i, "range_b");
+    const int ba = block_of(i, "block_a"), bb = block_of(i, "block_b");
+    const Face fa = face_of(i, "face_a"), fb = face_of(i, "face_b");
+    const std::string name = i.string("name");
+    try {
+      if (i.string("type") == "periodic") {
+        const auto t = i.reals("translation");
+        const double angle = i.real("rotation_angle");
+        PeriodicTransform map = PeriodicTransform::shift(Vec3(t[0], t[1], t[2]));
+        if (angle != 0.0) {
+          if (map.translation.norm() > 0.0)
+            i.fail("rotation_angle", "give either a translation or a rotation, not both");
+          const auto ax = i.reals("rotation_axis");
+          const auto o = i.reals("rotation_origin");
+          if (!(Vec3(ax[0], ax[1], ax[2]).norm() > 0.0)) i.fail("rotation_axis", "must be a non-zero vector");
+          map = PeriodicTransform::rotation_about(Vec3(ax[0], ax[1], ax[2]), angle * std::numbers::pi / 180.0,
+                                                  Vec3(o[0], o[1], o[2]));
+        }
+        g.connect_periodic(ba, fa, ra, bb, fb, rb, map, name);
+      } else {
+        g.connect(ba, fa, ra, bb, fb, rb, name);
+      }
+    } catch (const InputError& e) {
+      throw entry_error("grid.interface", n, name, e);
+    }
+  }
+  try {
+    g.finalize();
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: [grid] (patches of {}): {}", c.file().string(),
+                                 c.path("grid.file").string(), e.what()));
+  }
   return g;
 }
 
@@ -292,6 +392,14 @@ void run_fluid_steady_case(const CaseFile& c, io::OutputDir& out) {
   };
   log::info("{}: {} blocks, {} cells, M = {}, Re = {}", name, s.grid.block_count(), s.grid.cell_count(),
             s.conditions.mach, s.conditions.reynolds);
+  log::info("{}: {}", name, quality_report(grid_quality(s.grid)));
+  const bool has_wall = std::any_of(s.grid.patches().begin(), s.grid.patches().end(),
+                                    [](const BoundaryPatch& p) { return p.type == "wall"; });
+  if (has_wall && std::isfinite(s.conditions.reynolds))
+    log::info("{}: {}", name,
+              wall_spacing_report(
+                  wall_spacing(s.grid, {}, s.conditions.reynolds, s.conditions.reference_length, fs.velocity),
+                  s.conditions.reynolds));
   const SteadyResult r = solve_steady(bcs, residual, q, s.steady);
   {
     io::CsvWriter csv(out.file(name + "_residual.csv"),

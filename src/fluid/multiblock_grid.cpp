@@ -1,6 +1,7 @@
 #include "fluid/multiblock_grid.hpp"
 
 #include <fmt/format.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -103,23 +104,49 @@ int MultiblockGrid::add_boundary(int block_index, Face face, const std::string& 
   return add_patch(block_index, face, range, type, name);
 }
 
+PeriodicTransform PeriodicTransform::rotation_about(const Vec3& axis, double angle_rad, const Vec3& origin) {
+  if (!(axis.norm() > 0) || !std::isfinite(angle_rad))
+    throw InputError(
+        fmt::format("periodic rotation: axis ({}, {}, {}) must be non-zero and the angle {} finite", axis.x(),
+                    axis.y(), axis.z(), angle_rad));
+  PeriodicTransform t;
+  t.rotation = Eigen::AngleAxisd(angle_rad, axis.normalized()).toRotationMatrix();
+  t.origin = origin;
+  return t;
+}
+
+PeriodicTransform PeriodicTransform::shift(const Vec3& translation) {
+  PeriodicTransform t;
+  t.translation = translation;
+  return t;
+}
+
 int MultiblockGrid::connect(int block_a, Face face_a, std::optional<PatchRange> range_a, int block_b,
                             Face face_b, std::optional<PatchRange> range_b, const std::string& name,
                             double rel_tol) {
-  return make_connection(block_a, face_a, range_a, block_b, face_b, range_b, false, Vec3::Zero(), name,
+  return make_connection(block_a, face_a, range_a, block_b, face_b, range_b, false, PeriodicTransform{}, name,
                          rel_tol);
 }
 
 int MultiblockGrid::connect_periodic(int block_a, Face face_a, std::optional<PatchRange> range_a, int block_b,
                                      Face face_b, std::optional<PatchRange> range_b, const Vec3& translation,
                                      const std::string& name, double rel_tol) {
-  return make_connection(block_a, face_a, range_a, block_b, face_b, range_b, true, translation, name,
-                         rel_tol);
+  return make_connection(block_a, face_a, range_a, block_b, face_b, range_b, true,
+                         PeriodicTransform::shift(translation), name, rel_tol);
+}
+
+int MultiblockGrid::connect_periodic(int block_a, Face face_a, std::optional<PatchRange> range_a, int block_b,
+                                     Face face_b, std::optional<PatchRange> range_b,
+                                     const PeriodicTransform& transform, const std::string& name,
+                                     double rel_tol) {
+  return make_connection(block_a, face_a, range_a, block_b, face_b, range_b, true, transform, name, rel_tol);
 }
 
 int MultiblockGrid::make_connection(int block_a, Face face_a, std::optional<PatchRange> range_a, int block_b,
                                     Face face_b, std::optional<PatchRange> range_b, bool periodic,
-                                    const Vec3& translation, const std::string& name, double rel_tol) {
+                                    const PeriodicTransform& transform, const std::string& name,
+                                    double rel_tol) {
+  const Vec3& translation = transform.translation;
   const std::string type = periodic ? "periodic" : "interface";
   const std::size_t saved = patches_.size();
   const int pa = add_patch(block_a, face_a, range_a, type, name);
@@ -186,6 +213,7 @@ int MultiblockGrid::make_connection(int block_a, Face face_a, std::optional<Patc
       c.sign = {(sg & 1) ? -1 : 1, (sg & 2) ? -1 : 1};
       c.periodic = periodic;
       c.translation = translation;
+      c.transform = transform;
       double err = 0.0;
       for (int s1 = 0; s1 <= na[1] && err <= best_err; ++s1)
         for (int s0 = 0; s0 <= na[0]; ++s0) {
@@ -195,7 +223,7 @@ int MultiblockGrid::make_connection(int block_a, Face face_a, std::optional<Patc
             r[static_cast<std::size_t>(perm[t])] = c.sign[t] > 0 ? s[t] : na[t] - s[t];
           const auto p = face_ijk(A.face, ba_n, A.range.lo[0] + s0, A.range.lo[1] + s1);
           const auto q = face_ijk(B.face, bb_n, B.range.lo[0] + r[0], B.range.lo[1] + r[1]);
-          err = std::max(err, (ba.node(p[0], p[1], p[2]) + translation - bb.node(q[0], q[1], q[2])).norm());
+          err = std::max(err, (transform.to_b(ba.node(p[0], p[1], p[2])) - bb.node(q[0], q[1], q[2])).norm());
         }
       if (err < best_err) {
         best_err = err;
@@ -207,9 +235,9 @@ int MultiblockGrid::make_connection(int block_a, Face face_a, std::optional<Patc
         "nodes do not match in any index orientation (smallest max. distance {:.6g}, allowed {:.3g} = "
         "{:.1g} x mean spacing {:.6g}{})",
         best_err, tol, rel_tol, h,
-        periodic
-            ? fmt::format(", translation ({}, {}, {})", translation.x(), translation.y(), translation.z())
-            : std::string()));
+        periodic ? fmt::format(", translation ({}, {}, {}){}", translation.x(), translation.y(),
+                               translation.z(), transform.rotates() ? ", with a rotation" : "")
+                 : std::string()));
   best.max_mismatch = best_err;
   connections_.push_back(best);
   const int ci = static_cast<int>(connections_.size()) - 1;
@@ -228,7 +256,6 @@ void MultiblockGrid::copy_connection_nodes(const Connection& c, bool a_receives,
   const auto& D = a_receives ? B : A;
   StructuredBlock& br = block(R.block);
   const StructuredBlock& bd = block(D.block);
-  const Vec3 shift = a_receives ? Vec3(-c.translation) : Vec3(c.translation);
   const int rb = boundary_node(br, R.face), rs = outward(R.face);
   const int db = boundary_node(bd, D.face), ds = outward(D.face);
   for (int s1 = 0; s1 <= na[1]; ++s1)
@@ -242,7 +269,8 @@ void MultiblockGrid::copy_connection_nodes(const Connection& c, bool a_receives,
       const auto& sd = a_receives ? r : s;
       const auto p = face_ijk(R.face, rb + rs * m, R.range.lo[0] + sr[0], R.range.lo[1] + sr[1]);
       const auto q = face_ijk(D.face, db - ds * m, D.range.lo[0] + sd[0], D.range.lo[1] + sd[1]);
-      br.node(p[0], p[1], p[2]) = bd.node(q[0], q[1], q[2]) + shift;
+      const Vec3& x = bd.node(q[0], q[1], q[2]);
+      br.node(p[0], p[1], p[2]) = a_receives ? c.transform.to_a(x) : c.transform.to_b(x);
     }
 }
 
@@ -294,7 +322,7 @@ void MultiblockGrid::update_metrics() {
   for (auto& b : blocks_) b.compute_metrics();
 }
 
-void MultiblockGrid::exchange(std::vector<Field>& fields, bool include_edges) const {
+void MultiblockGrid::exchange(std::vector<Field>& fields, bool include_edges, int vector_first) const {
   if (fields.size() != blocks_.size())
     throw InputError(fmt::format("exchange: {} fields given for {} blocks", fields.size(), blocks_.size()));
   for (std::size_t b = 0; b < blocks_.size(); ++b)
@@ -304,10 +332,14 @@ void MultiblockGrid::exchange(std::vector<Field>& fields, bool include_edges) co
                       "instead of {}",
                       b, blocks_[b].name(), fields[b].nvar(), fields[0].nvar()));
   const int nvar = fields.empty() ? 0 : fields[0].nvar();
+  if (vector_first >= 0 && vector_first + 3 > nvar)
+    throw InputError(fmt::format("exchange: vector components {}..{} outside the field's {} variables",
+                                 vector_first, vector_first + 2, nvar));
   for (int m = 1; m <= kGhost; ++m)
     for (const auto& c : connections_)
       for (int side = 0; side < 2; ++side) {
         const bool a_receives = side == 0;
+        const bool rotate = vector_first >= 0 && c.periodic && c.transform.rotates();
         const auto& A = patches_[static_cast<std::size_t>(c.patch_a)];
         const auto& B = patches_[static_cast<std::size_t>(c.patch_b)];
         const std::array<int, 2> na{A.range.size(0), A.range.size(1)};
@@ -349,6 +381,13 @@ void MultiblockGrid::exchange(std::vector<Field>& fields, bool include_edges) co
             double* dst = fr.cell(p[0], p[1], p[2]);
             const double* src = fd.cell(q[0], q[1], q[2]);
             std::copy(src, src + nvar, dst);
+            if (rotate) {
+              const auto vf = static_cast<std::ptrdiff_t>(vector_first);
+              const Vec3 u(src[vf], src[vf + 1], src[vf + 2]);
+              const Vec3 w =
+                  a_receives ? Vec3(c.transform.rotation.transpose() * u) : Vec3(c.transform.rotation * u);
+              for (int e = 0; e < 3; ++e) dst[vf + e] = w[e];
+            }
           }
       }
 }

@@ -47,16 +47,34 @@ struct BoundaryPatch {
   int connection = -1;  // index into connections() for "interface"/"periodic", else -1
 };
 
+/// Rigid map of a periodic pair: x_b = rotation (x_a − origin) + origin + translation
+/// (a translation, a rotation about an axis through `origin`, or both).
+struct PeriodicTransform {
+  Mat3 rotation = Mat3::Identity();
+  Vec3 origin = Vec3::Zero();
+  Vec3 translation = Vec3::Zero();
+  /// Rotation by angle_rad about the unit vector along `axis` through `origin` (right-hand rule).
+  static PeriodicTransform rotation_about(const Vec3& axis, double angle_rad,
+                                          const Vec3& origin = Vec3::Zero());
+  static PeriodicTransform shift(const Vec3& translation);
+  bool rotates() const { return !(rotation == Mat3::Identity()); }
+  /// Point of b matching point x of a, and the inverse.
+  Vec3 to_b(const Vec3& x) const { return rotation * (x - origin) + origin + translation; }
+  Vec3 to_a(const Vec3& x) const { return rotation.transpose() * (x - origin - translation) + origin; }
+};
+
 /// One-to-one match between patch a and patch b. Tangential index t (0/1) of a
 /// runs along tangential index perm[t] of b, in the same sense if sign[t] = +1
-/// and reversed if −1. Matching nodes satisfy x_b = x_a + translation.
+/// and reversed if −1. Matching nodes satisfy x_b = transform.to_b(x_a)
+/// (x_b = x_a for an interface).
 struct Connection {
   int patch_a = 0;
   int patch_b = 0;
   std::array<int, 2> perm{0, 1};
   std::array<int, 2> sign{1, 1};
   bool periodic = false;
-  Vec3 translation = Vec3::Zero();
+  Vec3 translation = Vec3::Zero();  // = transform.translation
+  PeriodicTransform transform;
   /// Largest node mismatch found when the connection was made (absolute length).
   double max_mismatch = 0.0;
 };
@@ -83,6 +101,10 @@ class MultiblockGrid {
   int connect_periodic(int block_a, Face face_a, std::optional<PatchRange> range_a, int block_b, Face face_b,
                        std::optional<PatchRange> range_b, const Vec3& translation,
                        const std::string& name = "", double rel_tol = 1e-8);
+  /// Periodic pair under a general rigid map (rotational periodicity: x_b = R (x_a − o) + o).
+  int connect_periodic(int block_a, Face face_a, std::optional<PatchRange> range_a, int block_b, Face face_b,
+                       std::optional<PatchRange> range_b, const PeriodicTransform& transform,
+                       const std::string& name = "", double rel_tol = 1e-8);
 
   /// Checks that every boundary cell face is covered by exactly one patch
   /// (InputError naming the block, face and cell otherwise), fills all ghost
@@ -94,14 +116,14 @@ class MultiblockGrid {
 
   /// Copies values into the ghost cells of every connection, for one field per
   /// block (fields[b] must have block b's layout), layer 1 of all connections
-  /// before layer 2. Periodic copies are plain copies (translation only; no
-  /// rotation of vector components). Without include_edges only the patch's own
-  /// ghost cells are written (real tangential range); with it the range also
-  /// extends kGhost cells past each patch end that reaches the edge of its face,
-  /// filling edge/corner ghosts from the donor's cells there (the donor's real
-  /// cells, or its ghosts, which should then already hold their boundary values:
-  /// apply boundary conditions first, then exchange with include_edges).
-  void exchange(std::vector<Field>& fields, bool include_edges = false) const;
+  /// before layer 2. Values are copied as they are, except the three components
+  /// [vector_first, vector_first + 3) (a vector such as the velocity; −1: none),
+  /// which are rotated across a rotated periodic pair (u_b = R u_a into b, Rᵀ into a). Without include_edges
+  /// only the patch's own ghost cells are written (real tangential range); with it the range also extends
+  /// kGhost cells past each patch end that reaches the edge of its face, filling edge/corner ghosts from the
+  /// donor's cells there (the donor's real cells, or its ghosts, which should then already hold their
+  /// boundary values: apply boundary conditions first, then exchange with include_edges).
+  void exchange(std::vector<Field>& fields, bool include_edges = false, int vector_first = -1) const;
 
   int block_count() const { return static_cast<int>(blocks_.size()); }
   const StructuredBlock& block(int b) const { return blocks_.at(static_cast<std::size_t>(b)); }
@@ -122,7 +144,7 @@ class MultiblockGrid {
   int add_patch(int block, Face face, std::optional<PatchRange> range, const std::string& type,
                 const std::string& name);
   int make_connection(int block_a, Face face_a, std::optional<PatchRange> range_a, int block_b, Face face_b,
-                      std::optional<PatchRange> range_b, bool periodic, const Vec3& translation,
+                      std::optional<PatchRange> range_b, bool periodic, const PeriodicTransform& transform,
                       const std::string& name, double rel_tol);
   std::string describe(int patch) const;
   void fill_ghost_nodes();

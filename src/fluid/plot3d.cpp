@@ -1,6 +1,7 @@
 #include "fluid/plot3d.hpp"
 
 #include <fmt/format.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cctype>
@@ -357,6 +358,41 @@ void write_plot3d(const std::filesystem::path& file, const std::vector<Plot3dBlo
     }
   out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
   if (!out) throw InputError(fmt::format("{}: write failed", file.string()));
+}
+
+std::string plot3d_case_grid_section(const MultiblockGrid& grid, const std::string& file_name) {
+  fmt::memory_buffer out;
+  const auto put = [&](const std::string& text) { out.append(text.data(), text.data() + text.size()); };
+  put(fmt::format("[grid]\ngenerator = \"plot3d\"\nfile = \"{}\"\n", file_name));
+  const auto range = [](const PatchRange& r) {
+    return fmt::format("[{}, {}, {}, {}]", r.lo[0], r.hi[0], r.lo[1], r.hi[1]);
+  };
+  const auto& patches = grid.patches();
+  for (const auto& p : patches) {
+    if (p.connection >= 0) continue;
+    put(fmt::format("\n[[grid.patch]]\nblock = {}\nface = \"{}\"\nrange = {}\ntype = \"{}\"\nname = \"{}\"\n",
+                    p.block, face_name(p.face), range(p.range), p.type, p.name));
+  }
+  for (const auto& c : grid.connections()) {
+    const auto& a = patches[static_cast<std::size_t>(c.patch_a)];
+    const auto& b = patches[static_cast<std::size_t>(c.patch_b)];
+    put(
+        fmt::format("\n[[grid.interface]]\nname = \"{}\"\ntype = \"{}\"\nblock_a = {}\nface_a = \"{}\"\n"
+                    "range_a = {}\nblock_b = {}\nface_b = \"{}\"\nrange_b = {}\n",
+                    a.name, c.periodic ? "periodic" : "interface", a.block, face_name(a.face), range(a.range),
+                    b.block, face_name(b.face), range(b.range)));
+    if (c.periodic && c.transform.rotates()) {
+      const Eigen::AngleAxisd aa(c.transform.rotation);
+      const Vec3& o = c.transform.origin;
+      put(fmt::format("rotation_angle = {}\nrotation_axis = [{}, {}, {}]\nrotation_origin = [{}, {}, {}]\n",
+                      aa.angle() * 180.0 / 3.14159265358979323846, aa.axis().x(), aa.axis().y(),
+                      aa.axis().z(), o.x(), o.y(), o.z()));
+    } else if (c.periodic) {
+      const Vec3& t = c.transform.translation;
+      put(fmt::format("translation = [{}, {}, {}]\n", t.x(), t.y(), t.z()));
+    }
+  }
+  return fmt::to_string(out);
 }
 
 std::vector<Plot3dBlock> plot3d_blocks(const MultiblockGrid& grid) {

@@ -48,6 +48,11 @@ std::vector<Plot3dBlock> read_plot3d(const std::filesystem::path& file, Plot3dFi
 void write_plot3d(const std::filesystem::path& file, const std::vector<Plot3dBlock>& blocks,
                   const Plot3dWriteOptions& options = {});
 
+/// The [grid] section of a fluid case file that reads `file_name` (the grid's
+/// Plot3D export) back with all of the grid's patches and connections, ranges
+/// included ([[grid.patch]] and [[grid.interface]] entries; fluid_case.hpp).
+std::string plot3d_case_grid_section(const MultiblockGrid& grid, const std::string& file_name);
+
 /// Real nodes of every block of a grid.
 std::vector<Plot3dBlock> plot3d_blocks(const MultiblockGrid& grid);
 /// Blocks (without patches) named "<prefix><index>"; a Plot3D block needs at least 2 nodes per direction.

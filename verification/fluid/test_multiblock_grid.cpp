@@ -10,6 +10,7 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <numbers>
 
 #include "core/error.hpp"
 #include "fluid/grid_generators.hpp"
@@ -276,6 +277,67 @@ TEST(MultiblockGrid, PeriodicPairCopiesAcrossTheDomainWithTranslation) {
         nk == 1 ? "grid: periodic ghost geometry, one cell in k" : "grid: periodic ghost geometry",
         "max centre difference", worst, 16 * kEps * 2.0));
   }
+}
+
+// Rotational periodicity: an annular sector r ∈ [1, 2], θ ∈ [0, 60°], z ∈ [0, 1]
+// (i = r, j = θ, k = z), its θ faces paired by a 60° rotation about the z axis.
+// The field is equivariant under that rotation (u(Rx) = R u(x)): a swirl plus a
+// radial and an axial part, and the scalar |x_⊥|. After the exchange every ghost
+// cell must hold the field at its own centre: the vector rotated, the scalar copied.
+TEST(MultiblockGrid, RotatedPeriodicPairRotatesVectorComponents) {
+  const int nr = 3, nt = 4, nz = 2;
+  const double span = std::numbers::pi / 3.0;
+  std::vector<Vec3> nodes;
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j <= nt; ++j)
+      for (int i = 0; i <= nr; ++i) {
+        const double r = 1.0 + static_cast<double>(i) / nr, t = span * j / nt;
+        nodes.emplace_back(r * std::cos(t), r * std::sin(t), static_cast<double>(k) / nz);
+      }
+  MultiblockGrid g;
+  g.add_block(StructuredBlock("sector", nr, nt, nz, nodes));
+  g.connect_periodic(0, Face::j_min, {}, 0, Face::j_max, {},
+                     PeriodicTransform::rotation_about(Vec3::UnitZ(), span), "rot");
+  for (Face f : {Face::i_min, Face::i_max, Face::k_min, Face::k_max}) g.add_boundary(0, f, "farfield");
+  g.finalize();
+  ASSERT_TRUE(g.connections()[0].transform.rotates());
+  const auto field = [](const Vec3& x) {
+    const Vec3 perp(x.x(), x.y(), 0.0);
+    const Vec3 u = Vec3(-x.y(), x.x(), 0.0) * 2.0 + 0.5 * perp + Vec3(0, 0, 0.3 + x.z());
+    return std::array<double, 4>{perp.norm(), u.x(), u.y(), u.z()};
+  };
+  const auto& b = g.block(0);
+  for (int vector_first : {1, -1}) {
+    auto f = g.make_fields(4, kUnset);
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < nt; ++j)
+        for (int i = 0; i < nr; ++i) {
+          const auto v = field(b.centre(i, j, k));
+          for (int q = 0; q < 4; ++q) f[0](i, j, k, q) = v[static_cast<std::size_t>(q)];
+        }
+    g.exchange(f, false, vector_first);
+    double worst = 0.0;
+    for (int m = 1; m <= kGhost; ++m)
+      for (int k = 0; k < nz; ++k)
+        for (int i = 0; i < nr; ++i)
+          for (int j : {-m, nt - 1 + m}) {
+            const auto v = field(b.centre(i, j, k));
+            for (int q = 0; q < 4; ++q)
+              worst = std::max(worst, std::abs(f[0](i, j, k, q) - v[static_cast<std::size_t>(q)]));
+          }
+    if (vector_first == 1) {
+      // Ghost centres are rotated donor centres (rotation of the nodes): a few eps of
+      // |x| ~ 2 and |u| ~ 5 per operation.
+      EXPECT_TRUE(fsi::testing::report_at_most("grid: rotated periodic exchange of a vector field",
+                                               "max |ghost value - field at ghost centre|", worst,
+                                               64 * kEps * 5.0));
+    } else {
+      // Without rotation the copied vector points the wrong way by 60°: an O(|u|) error.
+      EXPECT_GT(worst, 1.0);
+    }
+  }
+  // The rotated ghost cells have the donor's geometry: volumes equal.
+  EXPECT_NEAR(b.volume(1, -1, 0), b.volume(1, nt - 1, 0), 64 * kEps * b.volume(1, nt - 1, 0));
 }
 
 TEST(MultiblockGrid, WakeCutConnectsAFaceToItselfReversed) {
