@@ -40,3 +40,12 @@ foreach(case shell/rollup shell/cantilever_shear shell/scordelis_lo shell/pinche
            COMMAND fsi run ${PROJECT_SOURCE_DIR}/cases/${case}.toml -o ${PROJECT_BINARY_DIR}/cases_out/${case})
   set_tests_properties(${test_name} PROPERTIES LABELS "cases" TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=2")
 endforeach()
+
+# `fsi mesh wing`: the coarse wing grid as Plot3D + its [grid] section, and a level
+# that does not exist (a clear message, exit 2).
+add_test(NAME mesh_wing_coarse
+         COMMAND fsi mesh wing --level coarse -o ${PROJECT_BINARY_DIR}/mesh_out/wing_coarse.x)
+set_tests_properties(mesh_wing_coarse PROPERTIES LABELS "cases" TIMEOUT 60)
+add_test(NAME mesh_wing_unknown_level COMMAND fsi mesh wing --level fine -o ${PROJECT_BINARY_DIR}/mesh_out/x.x)
+set_tests_properties(mesh_wing_unknown_level PROPERTIES LABELS "cases" TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "wing grid level 'fine' does not exist; allowed: coarse, medium, seed")

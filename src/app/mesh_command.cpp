@@ -3,9 +3,13 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
+#include "fluid/grid_quality.hpp"
+#include "fluid/plot3d.hpp"
+#include "fluid/wing_grid.hpp"
 #include "io/gmsh_writer.hpp"
 #include "io/vtk_writer.hpp"
 
@@ -24,8 +28,10 @@ void add_common(CLI::App* kind, std::string& output, std::string& diagonal) {
 }  // namespace
 
 MeshCommand::MeshCommand(CLI::App& cli) {
-  mesh_ = cli.add_subcommand("mesh",
-                             "write a built-in structured triangle mesh with named groups (.msh or .vtu)");
+  mesh_ = cli.add_subcommand(
+      "mesh",
+      "write a built-in mesh: a structured triangle mesh with named groups (.msh or .vtu), "
+      "or the wing's structured fluid grid (Plot3D)");
   mesh_->require_subcommand(1);
 
   plate_ = mesh_->add_subcommand("plate",
@@ -83,10 +89,54 @@ MeshCommand::MeshCommand(CLI::App& cli) {
   annulus_->add_option("--n-radial", annulus_p_.n_radial, "cells across")->capture_default_str();
   annulus_->add_option("--n-circ", annulus_p_.n_circ, "cells around")->capture_default_str();
   add_common(annulus_, output_, diagonal_);
+
+  wing_ =
+      mesh_->add_subcommand("wing",
+                            "structured C-H grid of the Heathcote NACA0012 wing (chord 0.1 m, semi-span "
+                            "0.3 m) as Plot3D, with FILE.grid.toml (the case-file [grid] section with its "
+                            "patches: wing_upper, wing_lower, wake, tip_sheet, root, farfield, ...)");
+  wing_->add_option("--level", wing_level_, "resolution level: coarse, medium or seed")
+      ->capture_default_str();
+  wing_->add_option("--format", plot3d_format_, "Plot3D encoding: binary (Fortran unformatted) or ascii")
+      ->check(CLI::IsMember({"binary", "ascii"}))
+      ->capture_default_str();
+  wing_->add_flag("--single", single_precision_, "binary: real*4 coordinates (default real*8)");
+  wing_->add_flag("--big-endian", big_endian_, "binary: big-endian byte order (default little)");
+  wing_->add_option("-o,--output", output_, "Plot3D grid file (e.g. wing.x)")->required();
+}
+
+int MeshCommand::run_wing() const {
+  namespace fs = std::filesystem;
+  const fluid::WingGridSpec spec = fluid::wing_level(wing_level_);  // InputError names the level
+  const fluid::MultiblockGrid g = fluid::wing_grid(spec);
+  const fs::path out = output_;
+  if (out.has_parent_path()) fs::create_directories(out.parent_path());
+  fluid::Plot3dWriteOptions o;
+  o.encoding = plot3d_format_ == "ascii" ? fluid::Plot3dEncoding::ascii : fluid::Plot3dEncoding::binary;
+  o.single_precision = single_precision_;
+  o.byte_order = big_endian_ ? fluid::ByteOrder::big : fluid::ByteOrder::little;
+  fluid::write_plot3d(out, fluid::plot3d_blocks(g), o);
+  const fs::path section = out.string() + ".grid.toml";
+  {
+    std::ofstream f(section);
+    f << "# fsi mesh wing --level " << wing_level_ << ": paste into a fluid case file\n"
+      << fluid::plot3d_case_grid_section(g, out.filename().string());
+    if (!f) throw InputError(fmt::format("mesh wing: cannot write '{}'", section.string()));
+  }
+  const auto ix = fluid::wing_grid_indices(spec);
+  log::info("{}: wing level '{}', {} x {} x {} = {} cells, {} wing surface nodes", out.string(), wing_level_,
+            ix.ni, ix.nj, ix.nk, g.cell_count(), (ix.i_te_lower - ix.i_te_upper + 1) * (ix.k_tip + 1));
+  log::info("{}", fluid::quality_report(fluid::grid_quality(g)));
+  log::info("{}",
+            fluid::wall_spacing_report(
+                fluid::wall_spacing(g, fluid::wing_surface_patches(), 3e4, spec.chord, Vec3::UnitX()), 3e4));
+  log::info("patches and connections: {}", section.string());
+  return 0;
 }
 
 int MeshCommand::run() const {
   namespace fs = std::filesystem;
+  if (wing_->parsed()) return run_wing();
   const io::Diagonal diag = io::parse_diagonal(diagonal_);
   io::TriMesh m;
   if (plate_->parsed()) {

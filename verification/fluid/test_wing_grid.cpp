@@ -197,33 +197,36 @@ double relative_residual(const MultiblockGrid& g, const FreeStream& fs, const Fl
 }
 
 TEST(WingGrid, UniformFlowIsPreservedInviscidAndViscous) {
-  const MultiblockGrid g = wing_grid(wing_level("coarse"));
-  for (bool viscous : {false, true}) {
-    FlowConditions fc;
-    fc.mach = 0.1;
-    fc.reynolds = viscous ? 3e4 : std::numeric_limits<double>::infinity();
-    fc.reference_length = 0.1;
-    fc.angle_of_attack_deg = 7.0;  // in the x-z plane: parallel to the root symmetry plane
-    const FreeStream fs = make_free_stream(fc);
-    BoundaryConditions bcs(g, fs);
-    // A uniform state does not satisfy a wall: the wing patches take the far-field state,
-    // so the check sees the metrics of the whole grid (wake cut, sheet, collapsed lines).
-    for (const auto& name : wing_surface_patches()) {
-      PatchCondition pc;
-      pc.kind = BcKind::farfield;
-      pc.farfield_state = fs.primitive;
-      ASSERT_EQ(bcs.set_by_name(name, pc), 1);
+  for (const auto& level : levels_to_check()) {
+    const MultiblockGrid g = wing_grid(wing_level(level));
+    for (bool viscous : {false, true}) {
+      FlowConditions fc;
+      fc.mach = 0.1;
+      fc.reynolds = viscous ? 3e4 : std::numeric_limits<double>::infinity();
+      fc.reference_length = 0.1;
+      fc.angle_of_attack_deg = 7.0;  // in the x-z plane: parallel to the root symmetry plane
+      const FreeStream fs = make_free_stream(fc);
+      BoundaryConditions bcs(g, fs);
+      // A uniform state does not satisfy a wall: the wing patches take the far-field state,
+      // so the check sees the metrics of the whole grid (wake cut, sheet, collapsed lines).
+      for (const auto& name : wing_surface_patches()) {
+        PatchCondition pc;
+        pc.kind = BcKind::farfield;
+        pc.farfield_state = fs.primitive;
+        ASSERT_EQ(bcs.set_by_name(name, pc), 1);
+      }
+      Residual res(g, fs.gas, SpatialOptions{});
+      ASSERT_EQ(res.viscous(), viscous);  // the viscous fluxes (auxiliary-cell gradients) are exercised
+      FlowField q(g, fs.primitive), r(g, fs.primitive);
+      bcs.apply(g, q);
+      res.evaluate(q, r);
+      // Six face fluxes of O(1) summed per cell: round-off ~ 10 eps; 1e-12 leaves margin
+      // for the ~50 additions of the viscous auxiliary-cell gradients and is far below
+      // a metric inconsistency (O(h) ~ 1e-2).
+      EXPECT_TRUE(fsi::testing::report_at_most(
+          fmt::format("wing {}: free stream, {}", level, viscous ? "viscous" : "inviscid"),
+          "max |R| / (flux scale x sum |S|)", relative_residual(g, fs, r), 1e-12));
     }
-    Residual res(g, fs.gas, SpatialOptions{});
-    FlowField q(g, fs.primitive), r(g, fs.primitive);
-    bcs.apply(g, q);
-    res.evaluate(q, r);
-    // Six face fluxes of O(1) summed per cell: round-off ~ 10 eps; 1e-12 leaves margin
-    // for the ~50 additions of the viscous auxiliary-cell gradients and is far below
-    // a metric inconsistency (O(h) ~ 1e-2).
-    EXPECT_TRUE(fsi::testing::report_at_most(
-        fmt::format("wing coarse: free stream, {}", viscous ? "viscous" : "inviscid"),
-        "max |R| / (flux scale x sum |S|)", relative_residual(g, fs, r), 1e-12));
   }
 }
 
