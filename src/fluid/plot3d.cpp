@@ -151,6 +151,7 @@ std::vector<Plot3dBlock> read_binary(const std::filesystem::path& file, std::uin
   r.read(dims.data(), dims.size(), "the node counts");
   r.close(12ULL * nbs, "the node-count record");
   std::uint64_t nodes = 0;
+  double claimed = 0.0;
   for (std::size_t q = 0; q < nbs; ++q) {
     int* d[3] = {&blocks[q].ni, &blocks[q].nj, &blocks[q].nk};
     for (std::size_t c = 0; c < 3; ++c) {
@@ -161,9 +162,19 @@ std::vector<Plot3dBlock> read_binary(const std::filesystem::path& file, std::uin
                                      q + 1, nb, names[c], v));
       *d[c] = v;
     }
-    nodes += static_cast<std::uint64_t>(blocks[q].ni) * static_cast<std::uint64_t>(blocks[q].nj) *
-             static_cast<std::uint64_t>(blocks[q].nk);
+    claimed += static_cast<double>(blocks[q].ni) * static_cast<double>(blocks[q].nj) *
+               static_cast<double>(blocks[q].nk);
   }
+  // In floating point first (a product of three int32 counts overflows 64 bits): even
+  // in real*4 the coordinates need 12 bytes per node.
+  if (12.0 * claimed > static_cast<double>(r.left()))
+    throw InputError(
+        fmt::format("{}: header claims {:.0f} nodes in {} blocks but only {} bytes follow the header "
+                    "(12 per node at least): truncated or not a Plot3D grid",
+                    file.string(), claimed, nb, r.left()));
+  for (const auto& B : blocks)
+    nodes += static_cast<std::uint64_t>(B.ni) * static_cast<std::uint64_t>(B.nj) *
+             static_cast<std::uint64_t>(B.nk);
   // Precision from the first block's record marker; then the whole file must match.
   const auto n0 = static_cast<std::uint64_t>(blocks[0].ni) * static_cast<std::uint64_t>(blocks[0].nj) *
                   static_cast<std::uint64_t>(blocks[0].nk);

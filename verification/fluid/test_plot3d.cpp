@@ -146,10 +146,13 @@ TEST(Plot3d, HeaderIsCheckedAgainstTheFileSizeBeforeAllocating) {
   std::string bin;
   const auto put = [&](std::int32_t v) { bin.append(reinterpret_cast<const char*>(&v), 4); };
   for (std::int32_t v : {4, 1, 4, 12, 1000, 1000, 1000, 12}) put(v);
-  expect_error(bin, {"truncated"});
-  put(24);
-  put(0);
-  expect_error(bin, {"block 1 record is 24 bytes"});
+  expect_error(bin, {"truncated", "header claims 1000000000 nodes"});
+  // A block record whose length fits neither real*4 nor real*8 for 2 x 2 x 2 nodes.
+  std::string odd;
+  const auto put_odd = [&](std::int32_t v) { odd.append(reinterpret_cast<const char*>(&v), 4); };
+  for (std::int32_t v : {4, 1, 4, 12, 2, 2, 2, 12, 24}) put_odd(v);
+  odd.append(200, '\0');
+  expect_error(odd, {"block 1 record is 24 bytes", "96 (real*4) or 192 (real*8)"});
   // A 14-byte binary file: cut inside the node-count record.
   expect_error(bin.substr(0, 14), {"block count 1", "14 bytes"});
   fs::remove_all(dir);
