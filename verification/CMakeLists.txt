@@ -48,3 +48,11 @@ endforeach()
 add_test(NAME case_restart_without_checkpoints_is_refused
          COMMAND sh -c "$<TARGET_FILE:fsi> run ${PROJECT_SOURCE_DIR}/cases/shell/rollup.toml --restart -o ${PROJECT_BINARY_DIR}/cases_out/restart_refused; test $? -eq 2")
 set_tests_properties(case_restart_without_checkpoints_is_refused PROPERTIES LABELS "cases" TIMEOUT 60)
+# `fsi mesh wing`: the coarse wing grid as Plot3D + its [grid] section, and a level
+# that does not exist (a clear message, exit 2).
+add_test(NAME mesh_wing_coarse
+         COMMAND fsi mesh wing --level coarse -o ${PROJECT_BINARY_DIR}/mesh_out/wing_coarse.x)
+set_tests_properties(mesh_wing_coarse PROPERTIES LABELS "cases" TIMEOUT 60)
+add_test(NAME mesh_wing_unknown_level COMMAND fsi mesh wing --level fine -o ${PROJECT_BINARY_DIR}/mesh_out/x.x)
+set_tests_properties(mesh_wing_unknown_level PROPERTIES LABELS "cases" TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "wing grid level 'fine' does not exist; allowed: coarse, medium, seed")

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -10,6 +11,7 @@
 #include "core/log.hpp"
 #include "fluid/boundary_conditions.hpp"
 #include "fluid/fluid_case_input.hpp"
+#include "fluid/grid_quality.hpp"
 #include "fluid/vtk_structured.hpp"
 #include "io/csv_writer.hpp"
 
@@ -123,6 +125,14 @@ void run_fluid_steady_case(const CaseFile& c, io::OutputDir& out) {
   };
   log::info("{}: {} blocks, {} cells, M = {}, Re = {}", name, s.grid.block_count(), s.grid.cell_count(),
             s.conditions.mach, s.conditions.reynolds);
+  log::info("{}: {}", name, quality_report(grid_quality(s.grid)));
+  const bool has_wall = std::any_of(s.grid.patches().begin(), s.grid.patches().end(),
+                                    [](const BoundaryPatch& p) { return p.type == "wall"; });
+  if (has_wall && std::isfinite(s.conditions.reynolds))
+    log::info("{}: {}", name,
+              wall_spacing_report(
+                  wall_spacing(s.grid, {}, s.conditions.reynolds, s.conditions.reference_length, fs.velocity),
+                  s.conditions.reynolds));
   const SteadyResult r = solve_steady(bcs, residual, q, s.steady);
   {
     io::CsvWriter csv(out.file(name + "_residual.csv"),

@@ -4,9 +4,10 @@
 // here and read into the solver's objects, with the checks and messages of
 // core/case_file (exit 2, naming file, key and value).
 //   [flow]     mach, reynolds, inviscid, prandtl, gamma, reference_length, alpha, beta (deg)
-//   [grid]     generator = box | bump_channel | flat_plate | cylinder | plot3d, with sizes;
-//              plot3d: file plus [[grid.patch]] (block, face, type, name) and
-//              [[grid.interface]] (block_a, face_a, block_b, face_b)
+//   [grid]     generator = box | bump_channel | flat_plate | cylinder | wing | plot3d, with sizes
+//              (wing: level); plot3d: file plus [[grid.patch]] (block, face, type, name,
+//              optional index range) and [[grid.interface]] (block_a, face_a, block_b, face_b,
+//              ranges; type interface | periodic with a translation or a rotation)
 //   [[bc]]     per patch name: isothermal, temperature, pressure (outflow)
 //   [numerics] preconditioning, preconditioning_floor, kappa, limiter, limiter_k, entropy_fix
 
