@@ -117,12 +117,12 @@ void IqnIls::apply_filter() {
   }
 }
 
-void IqnIls::rebuild_qr() {
+void IqnIls::rebuild_qr(Eigen::Index n) {
   std::deque<Column> columns = std::move(v_);
   std::deque<int> steps = std::move(step_of_);
   v_.clear();
   step_of_.clear();
-  q_.resize(weights_.size() > 0 ? weights_.size() : (columns.empty() ? 0 : columns.front().dr.size()), 0);
+  q_.resize(n, 0);
   r_.resize(0, 0);
   for (std::size_t i = columns.size(); i-- > 0;) {
     insert_front(columns[i]);
@@ -152,8 +152,7 @@ VecX IqnIls::update(const VecX& x, const VecX& x_tilde, const VecX& r, int k) {
         offset += b;
       }
     }
-    if (q_.rows() != n) q_.resize(n, 0);
-    rebuild_qr();
+    rebuild_qr(n);
   } else {
     Column c{r - previous_r_, x_tilde - previous_x_tilde_};
     // An unchanged residual (e.g. a zero initial state returned twice) would

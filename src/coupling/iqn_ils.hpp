@@ -54,7 +54,7 @@ class IqnIls final : public Accelerator {
   VecX update(const VecX& x, const VecX& x_tilde, const VecX& r, int k) override;
 
   VecX scale(const VecX& v) const;
-  void rebuild_qr();
+  void rebuild_qr(Eigen::Index n);  // n: interface size
   void insert_front(const Column& c);
   void delete_column(int j);
   void apply_filter();
