@@ -6,9 +6,9 @@
 #include <malloc.h>
 
 #include <fmt/format.h>
-#include <cstdio>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -215,18 +215,20 @@ TEST(FluidCase, MemoryEstimateMatchesTheHeapARunUses) {
   std::printf("heap used %.0f bytes per cell, estimate %.0f\n", used / cells, estimate / cells);
   EXPECT_GT(estimate, 0.8 * used);
   EXPECT_LT(estimate, 1.25 * used);
-  // ---- [grid] generator = "wing", partial-face patches and periodic maps from the case file ----
-  namespace {
-  namespace fs = std::filesystem;
+}
 
-  fs::path case_dir(const std::string& name) {
-    const auto d =
-        fs::temp_directory_path() / ("fsi_test_fluid_case_" + std::to_string(::getpid()) + "_" + name);
-    fs::create_directories(d);
-    return d;
-  }
+// ---- [grid] generator = "wing", partial-face patches and periodic maps from the case file ----
+namespace {
+namespace fs = std::filesystem;
 
-  const char* kHead = R"(
+fs::path case_dir(const std::string& name) {
+  const auto d =
+      fs::temp_directory_path() / ("fsi_test_fluid_case_" + std::to_string(::getpid()) + "_" + name);
+  fs::create_directories(d);
+  return d;
+}
+
+const char* kHead = R"(
 [case]
 type = "fluid_steady"
 name = "grid"
@@ -235,139 +237,138 @@ mach = 0.1
 inviscid = true
 )";
 
-  // Loads `text` as dir/case.toml.
-  FluidSteadySetup load(const fs::path& dir, const std::string& text) {
-    static const fsi::CaseSchema s = schema();
-    {
-      std::ofstream out(dir / "case.toml");
-      out << text;
+// Loads `text` as dir/case.toml.
+FluidSteadySetup load(const fs::path& dir, const std::string& text) {
+  static const fsi::CaseSchema s = schema();
+  {
+    std::ofstream out(dir / "case.toml");
+    out << text;
+  }
+  return read_fluid_steady_case(fsi::CaseFile::load(dir / "case.toml", s));
+}
+std::string load_error(const fs::path& dir, const std::string& text) {
+  return message_of([&] { (void)load(dir, text); });
+}
+
+// A 4 x 3 x 2 box as Plot3D; its j_min face is split in i by the entries below.
+std::string box_case(const fs::path& dir, const std::string& jmin_entries) {
+  BoxSpec b;
+  b.ni = 4;
+  b.nj = 3;
+  b.nk = 2;
+  write_plot3d(dir / "box.xyz", plot3d_blocks(cartesian_box(b)));
+  std::string t = std::string(kHead) + "[grid]\ngenerator = \"plot3d\"\nfile = \"box.xyz\"\n";
+  for (const char* f : {"i_min", "i_max", "j_max", "k_min", "k_max"})
+    t += fmt::format("[[grid.patch]]\nblock = 0\nface = \"{}\"\ntype = \"farfield\"\n", f);
+  return t + jmin_entries;
+}
+std::string jmin(const std::string& range, const std::string& type, const std::string& name) {
+  return fmt::format(
+      "[[grid.patch]]\nblock = 0\nface = \"j_min\"\nrange = {}\ntype = \"{}\"\nname = \"{}\"\n", range, type,
+      name);
+}
+}  // namespace
+
+TEST(FluidCase, WingGeneratorAndUnknownLevel) {
+  const std::string base = std::string(kHead) + "[grid]\ngenerator = \"wing\"\n";
+  const FluidSteadySetup s = read_fluid_steady_case(parse(base));
+  EXPECT_EQ(s.grid.cell_count(), 49280u);  // coarse, the default level
+  int wing = 0;
+  for (const auto& p : s.grid.patches()) wing += p.name == "wing_upper" || p.name == "wing_lower";
+  EXPECT_EQ(wing, 2);
+  const std::string m = message_of([&] { read_fluid_steady_case(parse(base + "level = \"fine\"\n")); });
+  EXPECT_TRUE(contains(m, "input:") && contains(m, "grid.level") && contains(m, "'fine'") &&
+              contains(m, "coarse, medium, seed"))
+      << m;
+}
+
+TEST(FluidCase, PartialFacePatchesAreCheckedOnInput) {
+  const auto dir = case_dir("partial");
+  // Wall over i in [0, 2), symmetry over [2, 4): accepted, with the ranges kept.
+  const auto ok =
+      load(dir, box_case(dir, jmin("[0, 2, 0, 2]", "wall", "w") + jmin("[2, 4, 0, 2]", "symmetry", "s")));
+  int found = 0;
+  for (const auto& p : ok.grid.patches())
+    if (p.name == "w" || p.name == "s") {
+      ++found;
+      EXPECT_EQ(p.range.hi[0] - p.range.lo[0], 2);
+      EXPECT_EQ(p.range.lo[0], p.name == "w" ? 0 : 2);
     }
-    return read_fluid_steady_case(fsi::CaseFile::load(dir / "case.toml", s));
-  }
-  std::string load_error(const fs::path& dir, const std::string& text) {
-    return message_of([&] { (void)load(dir, text); });
-  }
+  EXPECT_EQ(found, 2);
+  // Overlap: the message names the entry (6th patch), both patches and the ranges.
+  const std::string overlap = load_error(
+      dir, box_case(dir, jmin("[0, 3, 0, 2]", "wall", "w") + jmin("[2, 4, 0, 2]", "symmetry", "s")));
+  EXPECT_TRUE(contains(overlap, "case.toml") && contains(overlap, "[[grid.patch]] entry 7 ('s')") &&
+              contains(overlap, "overlaps") && contains(overlap, "'w'"))
+      << overlap;
+  // Gap: cell i = 2 of j_min on no patch.
+  const std::string gap = load_error(
+      dir, box_case(dir, jmin("[0, 2, 0, 2]", "wall", "w") + jmin("[3, 4, 0, 2]", "symmetry", "s")));
+  EXPECT_TRUE(contains(gap, "case.toml") && contains(gap, "face j_min") && contains(gap, "i = 2") &&
+              contains(gap, "no boundary patch"))
+      << gap;
+  // Outside the face (i has 4 cells).
+  const std::string out = load_error(dir, box_case(dir, jmin("[0, 5, 0, 2]", "wall", "w")));
+  EXPECT_TRUE(contains(out, "entry 6 ('w')") && contains(out, "outside the face") && contains(out, "[0, 4)"))
+      << out;
+  // Not cell indices.
+  const std::string frac = load_error(dir, box_case(dir, jmin("[0, 1.5, 0, 2]", "wall", "w")));
+  EXPECT_TRUE(contains(frac, "grid.patch[6].range") && contains(frac, "integers")) << frac;
+  fs::remove_all(dir);
+}
 
-  // A 4 x 3 x 2 box as Plot3D; its j_min face is split in i by the entries below.
-  std::string box_case(const fs::path& dir, const std::string& jmin_entries) {
-    BoxSpec b;
-    b.ni = 4;
-    b.nj = 3;
-    b.nk = 2;
-    write_plot3d(dir / "box.xyz", plot3d_blocks(cartesian_box(b)));
-    std::string t = std::string(kHead) + "[grid]\ngenerator = \"plot3d\"\nfile = \"box.xyz\"\n";
-    for (const char* f : {"i_min", "i_max", "j_max", "k_min", "k_max"})
-      t += fmt::format("[[grid.patch]]\nblock = 0\nface = \"{}\"\ntype = \"farfield\"\n", f);
-    return t + jmin_entries;
+TEST(FluidCase, WingExportReadsBackWithTheSamePatchesAndConnections) {
+  const auto dir = case_dir("wing_export");
+  const MultiblockGrid g = wing_grid(wing_level("coarse"));
+  Plot3dWriteOptions o;
+  o.encoding = Plot3dEncoding::binary;
+  write_plot3d(dir / "wing.x", plot3d_blocks(g), o);
+  const FluidSteadySetup s = load(dir, std::string(kHead) + plot3d_case_grid_section(g, "wing.x"));
+  ASSERT_EQ(s.grid.patches().size(), g.patches().size());
+  ASSERT_EQ(s.grid.connections().size(), g.connections().size());
+  for (std::size_t q = 0; q < g.patches().size(); ++q) {
+    // Patches come back in the order of the section: boundaries first, then connection sides.
+    const auto& p = g.patches()[q];
+    bool same = false;
+    for (const auto& r : s.grid.patches())
+      same |= r.name == p.name && r.type == p.type && r.face == p.face && r.range.lo == p.range.lo &&
+              r.range.hi == p.range.hi;
+    EXPECT_TRUE(same) << p.name;
   }
-  std::string jmin(const std::string& range, const std::string& type, const std::string& name) {
-    return fmt::format(
-        "[[grid.patch]]\nblock = 0\nface = \"j_min\"\nrange = {}\ntype = \"{}\"\nname = \"{}\"\n", range,
-        type, name);
+  for (std::size_t c = 0; c < g.connections().size(); ++c) {
+    EXPECT_EQ(s.grid.connections()[c].perm, g.connections()[c].perm);
+    EXPECT_EQ(s.grid.connections()[c].sign, g.connections()[c].sign);
   }
-  }  // namespace
+  EXPECT_EQ(s.grid.block(0).real_nodes(), g.block(0).real_nodes());  // real*8 binary is exact
+  fs::remove_all(dir);
+}
 
-  TEST(FluidCase, WingGeneratorAndUnknownLevel) {
-    const std::string base = std::string(kHead) + "[grid]\ngenerator = \"wing\"\n";
-    const FluidSteadySetup s = read_fluid_steady_case(parse(base));
-    EXPECT_EQ(s.grid.cell_count(), 49280u);  // coarse, the default level
-    int wing = 0;
-    for (const auto& p : s.grid.patches()) wing += p.name == "wing_upper" || p.name == "wing_lower";
-    EXPECT_EQ(wing, 2);
-    const std::string m = message_of([&] { read_fluid_steady_case(parse(base + "level = \"fine\"\n")); });
-    EXPECT_TRUE(contains(m, "input:") && contains(m, "grid.level") && contains(m, "'fine'") &&
-                contains(m, "coarse, medium, seed"))
-        << m;
-  }
-
-  TEST(FluidCase, PartialFacePatchesAreCheckedOnInput) {
-    const auto dir = case_dir("partial");
-    // Wall over i in [0, 2), symmetry over [2, 4): accepted, with the ranges kept.
-    const auto ok =
-        load(dir, box_case(dir, jmin("[0, 2, 0, 2]", "wall", "w") + jmin("[2, 4, 0, 2]", "symmetry", "s")));
-    int found = 0;
-    for (const auto& p : ok.grid.patches())
-      if (p.name == "w" || p.name == "s") {
-        ++found;
-        EXPECT_EQ(p.range.hi[0] - p.range.lo[0], 2);
-        EXPECT_EQ(p.range.lo[0], p.name == "w" ? 0 : 2);
+TEST(FluidCase, RotatedPeriodicInterfaceFromTheCaseFile) {
+  const auto dir = case_dir("rotated");
+  // Annular sector r in [1, 2], theta in [0, 45 deg], z in [0, 1] (i = r, j = theta, k = z).
+  const int nr = 2, nt = 3, nz = 1;
+  Plot3dBlock b{nr + 1, nt + 1, nz + 1, {}};
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j <= nt; ++j)
+      for (int i = 0; i <= nr; ++i) {
+        const double r = 1.0 + 0.5 * i, t = 0.25 * 3.14159265358979323846 * j / nt;
+        b.xyz.emplace_back(r * std::cos(t), r * std::sin(t), static_cast<double>(k));
       }
-    EXPECT_EQ(found, 2);
-    // Overlap: the message names the entry (6th patch), both patches and the ranges.
-    const std::string overlap = load_error(
-        dir, box_case(dir, jmin("[0, 3, 0, 2]", "wall", "w") + jmin("[2, 4, 0, 2]", "symmetry", "s")));
-    EXPECT_TRUE(contains(overlap, "case.toml") && contains(overlap, "[[grid.patch]] entry 7 ('s')") &&
-                contains(overlap, "overlaps") && contains(overlap, "'w'"))
-        << overlap;
-    // Gap: cell i = 2 of j_min on no patch.
-    const std::string gap = load_error(
-        dir, box_case(dir, jmin("[0, 2, 0, 2]", "wall", "w") + jmin("[3, 4, 0, 2]", "symmetry", "s")));
-    EXPECT_TRUE(contains(gap, "case.toml") && contains(gap, "face j_min") && contains(gap, "i = 2") &&
-                contains(gap, "no boundary patch"))
-        << gap;
-    // Outside the face (i has 4 cells).
-    const std::string out = load_error(dir, box_case(dir, jmin("[0, 5, 0, 2]", "wall", "w")));
-    EXPECT_TRUE(contains(out, "entry 6 ('w')") && contains(out, "outside the face") &&
-                contains(out, "[0, 4)"))
-        << out;
-    // Not cell indices.
-    const std::string frac = load_error(dir, box_case(dir, jmin("[0, 1.5, 0, 2]", "wall", "w")));
-    EXPECT_TRUE(contains(frac, "grid.patch[6].range") && contains(frac, "integers")) << frac;
-    fs::remove_all(dir);
-  }
-
-  TEST(FluidCase, WingExportReadsBackWithTheSamePatchesAndConnections) {
-    const auto dir = case_dir("wing_export");
-    const MultiblockGrid g = wing_grid(wing_level("coarse"));
-    Plot3dWriteOptions o;
-    o.encoding = Plot3dEncoding::binary;
-    write_plot3d(dir / "wing.x", plot3d_blocks(g), o);
-    const FluidSteadySetup s = load(dir, std::string(kHead) + plot3d_case_grid_section(g, "wing.x"));
-    ASSERT_EQ(s.grid.patches().size(), g.patches().size());
-    ASSERT_EQ(s.grid.connections().size(), g.connections().size());
-    for (std::size_t q = 0; q < g.patches().size(); ++q) {
-      // Patches come back in the order of the section: boundaries first, then connection sides.
-      const auto& p = g.patches()[q];
-      bool same = false;
-      for (const auto& r : s.grid.patches())
-        same |= r.name == p.name && r.type == p.type && r.face == p.face && r.range.lo == p.range.lo &&
-                r.range.hi == p.range.hi;
-      EXPECT_TRUE(same) << p.name;
-    }
-    for (std::size_t c = 0; c < g.connections().size(); ++c) {
-      EXPECT_EQ(s.grid.connections()[c].perm, g.connections()[c].perm);
-      EXPECT_EQ(s.grid.connections()[c].sign, g.connections()[c].sign);
-    }
-    EXPECT_EQ(s.grid.block(0).real_nodes(), g.block(0).real_nodes());  // real*8 binary is exact
-    fs::remove_all(dir);
-  }
-
-  TEST(FluidCase, RotatedPeriodicInterfaceFromTheCaseFile) {
-    const auto dir = case_dir("rotated");
-    // Annular sector r in [1, 2], theta in [0, 45 deg], z in [0, 1] (i = r, j = theta, k = z).
-    const int nr = 2, nt = 3, nz = 1;
-    Plot3dBlock b{nr + 1, nt + 1, nz + 1, {}};
-    for (int k = 0; k <= nz; ++k)
-      for (int j = 0; j <= nt; ++j)
-        for (int i = 0; i <= nr; ++i) {
-          const double r = 1.0 + 0.5 * i, t = 0.25 * 3.14159265358979323846 * j / nt;
-          b.xyz.emplace_back(r * std::cos(t), r * std::sin(t), static_cast<double>(k));
-        }
-    write_plot3d(dir / "sector.xyz", {b});
-    std::string t = std::string(kHead) + "[grid]\ngenerator = \"plot3d\"\nfile = \"sector.xyz\"\n";
-    for (const char* f : {"i_min", "i_max", "k_min", "k_max"})
-      t += fmt::format("[[grid.patch]]\nblock = 0\nface = \"{}\"\ntype = \"farfield\"\n", f);
-    const std::string rot =
-        "[[grid.interface]]\nname = \"theta\"\ntype = \"periodic\"\nblock_a = 0\nface_a = "
-        "\"j_min\"\nblock_b = 0\nface_b = \"j_max\"\nrotation_angle = 45\n";
-    const auto s = load(dir, t + rot);
-    ASSERT_EQ(s.grid.connections().size(), 1u);
-    EXPECT_TRUE(s.grid.connections()[0].transform.rotates());
-    // A wrong angle does not match; both a translation and a rotation are refused.
-    const std::string wrong = load_error(dir, t + rot.substr(0, rot.size() - 3) + "40\n");
-    EXPECT_TRUE(contains(wrong, "[[grid.interface]] entry 1 ('theta')") && contains(wrong, "do not match"))
-        << wrong;
-    const std::string both = load_error(dir, t + rot + "translation = [0, 0, 1]\n");
-    EXPECT_TRUE(contains(both, "rotation_angle") && contains(both, "not both")) << both;
-    fs::remove_all(dir);
-  }
+  write_plot3d(dir / "sector.xyz", {b});
+  std::string t = std::string(kHead) + "[grid]\ngenerator = \"plot3d\"\nfile = \"sector.xyz\"\n";
+  for (const char* f : {"i_min", "i_max", "k_min", "k_max"})
+    t += fmt::format("[[grid.patch]]\nblock = 0\nface = \"{}\"\ntype = \"farfield\"\n", f);
+  const std::string rot =
+      "[[grid.interface]]\nname = \"theta\"\ntype = \"periodic\"\nblock_a = 0\nface_a = "
+      "\"j_min\"\nblock_b = 0\nface_b = \"j_max\"\nrotation_angle = 45\n";
+  const auto s = load(dir, t + rot);
+  ASSERT_EQ(s.grid.connections().size(), 1u);
+  EXPECT_TRUE(s.grid.connections()[0].transform.rotates());
+  // A wrong angle does not match; both a translation and a rotation are refused.
+  const std::string wrong = load_error(dir, t + rot.substr(0, rot.size() - 3) + "40\n");
+  EXPECT_TRUE(contains(wrong, "[[grid.interface]] entry 1 ('theta')") && contains(wrong, "do not match"))
+      << wrong;
+  const std::string both = load_error(dir, t + rot + "translation = [0, 0, 1]\n");
+  EXPECT_TRUE(contains(both, "rotation_angle") && contains(both, "not both")) << both;
+  fs::remove_all(dir);
+}
