@@ -94,6 +94,8 @@ for f in sorted(out.glob("bench_*.json")):
     for b in d["benchmarks"]:
         b["program"] = f.stem
     if merged is None:
+        # the program path names the checkout: keep its name only (no machine paths in baselines)
+        d["context"]["executable"] = pathlib.Path(d["context"].get("executable", f.stem)).name
         merged = d
     else:
         merged["benchmarks"] += d["benchmarks"]
