@@ -41,7 +41,8 @@ void local_time_steps(const Residual& residual, const FlowField& q, double cfl, 
               if (!(a > 0.0)) continue;
               // moving grid: the cell's mean normal grid speed along S̄ (0 at rest)
               const double w = 0.5 * (residual.face_speed(b, d, c) + residual.face_speed(b, d, cu));
-              sum += spectral_radius(qc, s / a, ur.cell(c)[0], gas, w) * a;  // seed eq. 1 (Weiss & Smith 1995)
+              sum +=
+                  spectral_radius(qc, s / a, ur.cell(c)[0], gas, w) * a;  // seed eq. 1 (Weiss & Smith 1995)
               if (visc) sum += 2.0 * nu_factor / rho * a * a / v;
             }
             db.cell(c)[0] = sum > 0.0 ? cfl * v / sum : 0.0;

@@ -384,8 +384,8 @@ void MultiblockGrid::exchange(std::vector<Field>& fields, bool include_edges, in
             if (rotate) {
               const auto vf = static_cast<std::ptrdiff_t>(vector_first);
               const Vec3 val(src[vf], src[vf + 1], src[vf + 2]);
-              const Vec3 w =
-                  a_receives ? Vec3(c.transform.rotation.transpose() * val) : Vec3(c.transform.rotation * val);
+              const Vec3 w = a_receives ? Vec3(c.transform.rotation.transpose() * val)
+                                        : Vec3(c.transform.rotation * val);
               for (int e = 0; e < 3; ++e) dst[vf + e] = w[e];
             }
           }

@@ -274,8 +274,9 @@ void StructuredBlock::compute_metrics() {
         }
   }
 
-  std::vector<double> h2cell(size, 0.0);  // squared longest edge, for the checks below
-    // geometry arithmetic only: nothing in this loop can throw (the checks follow, serially)
+  std::vector<double> h2cell(
+      size, 0.0);  // squared longest edge, for the checks below
+                   // geometry arithmetic only: nothing in this loop can throw (the checks follow, serially)
 #pragma omp parallel for schedule(static) if (layout_.cell_count() >= 16384)
   for (int k = -kGhost; k < n[2] + kGhost; ++k)
     for (int j = -kGhost; j < n[1] + kGhost; ++j)
