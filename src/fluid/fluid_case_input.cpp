@@ -54,7 +54,9 @@ void declare_fluid_input_keys(CaseSchema& s) {
       std::vector<std::string>{"farfield", "farfield", "farfield", "farfield", "farfield", "farfield"}));
   s.add(string_key("grid.file", "plot3d: multi-block whole-grid file (relative to the case file)", ""));
   s.add(table_array_key("grid.patch", "plot3d: boundary patch (a block face or an index range of it)"));
-  s.add(integer_key("grid.patch[].block", "block index (0-based)", std::nullopt)).required();
+  s.add(integer_key("grid.patch[].block", "block index (0-based; < the number of blocks)", std::nullopt))
+      .required()
+      .non_negative();
   s.add(string_key("grid.patch[].face", "i_min | i_max | j_min | j_max | k_min | k_max", std::nullopt))
       .required();
   s.add(string_key("grid.patch[].type", "wall | farfield | symmetry | inflow | outflow", std::nullopt))
@@ -81,9 +83,13 @@ void declare_fluid_input_keys(CaseSchema& s) {
                        std::vector<double>{0.0, 0.0, 1.0}));
   s.add(real_array_key("grid.interface[].rotation_origin", "periodic: a point on the rotation axis", "", 3,
                        std::vector<double>{0.0, 0.0, 0.0}));
-  s.add(integer_key("grid.interface[].block_a", "first block", std::nullopt)).required();
+  s.add(integer_key("grid.interface[].block_a", "first block (0-based)", std::nullopt))
+      .required()
+      .non_negative();
   s.add(string_key("grid.interface[].face_a", "face of the first block", std::nullopt)).required();
-  s.add(integer_key("grid.interface[].block_b", "second block", std::nullopt)).required();
+  s.add(integer_key("grid.interface[].block_b", "second block (0-based)", std::nullopt))
+      .required()
+      .non_negative();
   s.add(string_key("grid.interface[].face_b", "face of the second block", std::nullopt)).required();
 
   s.add(table_array_key("bc", "boundary-condition settings of the patches named `name`"));
