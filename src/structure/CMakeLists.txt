@@ -28,6 +28,7 @@ add_library(fsi_structure STATIC
   shell_time_stepper.cpp
   harmonic_fit.cpp
   dynamic_checkpoint.cpp
+  shell_case_input.cpp
   dynamic_case.cpp
 )
 target_include_directories(fsi_structure PUBLIC ${PROJECT_SOURCE_DIR}/src)

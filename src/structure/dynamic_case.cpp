@@ -28,6 +28,7 @@
 #include "structure/hht.hpp"
 #include "structure/loads.hpp"
 #include "structure/modal.hpp"
+#include "structure/shell_case_input.hpp"
 #include "structure/shell_dynamics.hpp"
 #include "structure/shell_model.hpp"
 #include "structure/shell_time_stepper.hpp"
@@ -37,57 +38,6 @@
 namespace fsi::structure {
 
 namespace {
-
-void declare_model_keys(CaseSchema& s) {
-  declare_mesh_keys(s);
-  s.add(real_key("material.E", "Young's modulus", "Pa", std::nullopt)).positive().required();
-  s.add(real_key("material.nu", "Poisson ratio", "", 0.3)).open_range(-1.0, 0.5);
-  s.add(real_key("material.thickness", "shell thickness", "m", std::nullopt)).positive().required();
-  s.add(real_key("material.density", "mass density (equivalent density of a smeared section)", "kg/m^3",
-                 std::nullopt))
-      .positive()
-      .required();
-  s.add(table_array_key("bc", "supports on node/edge/element groups (zero values only in dynamics)"));
-  s.add(string_key("bc[].group", "mesh group the condition applies to (its nodes)", std::nullopt)).required();
-  s.add(string_key("bc[].type",
-                   "clamped: all 6 DOFs 0; pinned: translations 0; symmetry_x|y|z: normal translation and "
-                   "the two in-plane rotations 0",
-                   "clamped", {"clamped", "pinned", "symmetry_x", "symmetry_y", "symmetry_z"}));
-  s.add(string_key("inertia.mass", "distribution of the mass over the triangle", "consistent",
-                   {"consistent", "lumped"}));
-  s.add(string_key("inertia.model",
-                   "corotational: consistent CR inertia with gyroscopic term (seed eqs. 19-21); linear: "
-                   "constant mass at the initial frame",
-                   "corotational", {"corotational", "linear"}));
-}
-
-ShellModel build_model(const CaseFile& c, bool need_support) {
-  const std::string where = c.file().string();
-  auto section = std::make_shared<IsotropicSection>(c.real("material.E"), c.real("material.nu"),
-                                                    c.real("material.thickness"), c.real("material.density"),
-                                                    where + " [material]");
-  ShellModel model(build_case_mesh(c), section);
-  const auto bcs = c.tables("bc");
-  if (need_support && bcs.empty())
-    throw InputError(fmt::format(
-        "{}: no [[bc]] given; a supported wing needs one (e.g. [[bc]] group = \"xmin\", type = \"clamped\")",
-        where));
-  for (const auto& node : bcs) {
-    BoundaryCondition bc;
-    bc.group = node.string("group");
-    bc.type = parse_bc_type(node.string("type"));
-    bc.where = fmt::format("{} {}", where, node.display_path("group"));
-    try {
-      apply(bc, model);
-    } catch (const InputError& e) {
-      const std::string m = e.what();
-      if (m.find(where) == 0) throw;
-      throw InputError(fmt::format("{} {}: {}", where, node.display_path("group"), m));
-    }
-  }
-  model.finalize();
-  return model;
-}
 
 // The case's [[load]] tables as dead loads; follower pressure is an InputError (its
 // load stiffness is not in `tangent`).
@@ -126,14 +76,6 @@ LoadHistory read_load_history(const CaseFile& c, bool have_loads) {
   h.phase *= std::numbers::pi / 180.0;
   validate(h, c.file().string() + " [load_factor]");
   return h;
-}
-
-InertiaOptions inertia_options(const CaseFile& c) {
-  InertiaOptions o;
-  o.distribution =
-      c.string("inertia.mass") == "lumped" ? MassDistribution::lumped : MassDistribution::consistent;
-  o.model = c.string("inertia.model") == "linear" ? InertiaModel::linear : InertiaModel::corotational;
-  return o;
 }
 
 void write_mode_files(const CaseFile& c, io::OutputDir& out, const std::string& name, ShellModel& model,
@@ -205,7 +147,7 @@ void write_mode_files(const CaseFile& c, io::OutputDir& out, const std::string& 
 }  // namespace
 
 void declare_dynamic_case(CaseSchema& s) {
-  declare_model_keys(s);
+  declare_shell_model_keys(s);
   s.add(string_key(
       "inertia.frame",
       "moving: solve relative to the support, load f_Km = f_k + M a_m (seed eqs. 24-26); absolute: "
@@ -217,18 +159,7 @@ void declare_dynamic_case(CaseSchema& s) {
       .non_negative();
   s.add(integer_key("time.steps_per_period", "with time.periods > 0: dt = T / this (overrides time.dt)", 0))
       .range(0, 100000000);
-  s.add(real_key("time.alpha", "HHT parameter α (γ = ½ − α, β = (1 − α)²/4)", "", -0.05))
-      .range(-1.0 / 3.0, 0.0);
-  s.add(real_key("time.rayleigh_mass", "Rayleigh damping a0 in C = a0 M + a1 K", "1/s", 0.0)).non_negative();
-  s.add(real_key("time.rayleigh_stiffness", "Rayleigh damping a1 in C = a0 M + a1 K", "s", 0.0))
-      .non_negative();
-  s.add(real_key("time.tolerance", "Newton: relative residual tolerance", "", 1e-10)).positive();
-  s.add(real_key("time.absolute_tolerance",
-                 "Newton: absolute residual tolerance (default 10 ε E t h √N, ~25 times the round-off floor "
-                 "of the residual norm; h the longest element edge, N the free DOFs)",
-                 "N", std::nullopt))
-      .positive();
-  s.add(integer_key("time.max_iterations", "Newton iterations per step", 30)).range(1, 10000);
+  declare_hht_keys(s, "time");
   s.add(string_key("motion.type",
                    "prescribed support motion (\"flap\" is refused until its moving-frame load is complete)",
                    "none", {"plunge", "flap", "none"}));
@@ -272,7 +203,7 @@ void declare_dynamic_case(CaseSchema& s) {
 }
 
 void declare_modal_case(CaseSchema& s) {
-  declare_model_keys(s);
+  declare_shell_model_keys(s);
   s.add(integer_key("modal.num_modes", "number of lowest modes", 6)).range(1, 1000);
   // Prestress: with [[load]] tables, the modes are about the static equilibrium under them.
   declare_load_keys(s);
@@ -297,7 +228,7 @@ DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool 
   const std::string name = c.string("case.name");
   const std::string where = c.file().string();
   // ---------------- build and check everything; nothing is written yet ----------------
-  ShellModel model = build_model(c, false);
+  ShellModel model = build_shell_model(c, false);
   const auto points = read_output_points(c, model, c.file().string());
 
   const std::string mtype = c.string("motion.type");
@@ -337,32 +268,9 @@ DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool 
   if (mtype == "none" && c.real("time.periods") > 0.0) c.fail("time.periods", "needs a moving support");
   const auto dir = c.reals("motion.direction"), axis = c.reals("motion.axis"), piv = c.reals("motion.pivot");
 
-  HhtOptions ho;
-  ho.alpha = c.real("time.alpha");
-  ho.rayleigh_mass = c.real("time.rayleigh_mass");
-  ho.rayleigh_stiffness = c.real("time.rayleigh_stiffness");
-  ho.relative_tolerance = c.real("time.tolerance");
-  ho.max_iterations = static_cast<int>(c.integer("time.max_iterations"));
-  {
-    // Round-off floor of the residual norm: with displacements in the configuration
-    // and element-relative positions (shell_dynamics.hpp) each DOF carries ~ε E t h
-    // (h the element size), adding in quadrature over the N free DOFs: measured
-    // |r| ≈ 0.4 ε E t h √N on the Sze strip (3.8e-9 |f_ext|, test_shell_dynamics) and
-    // on the 936-triangle Heathcote plate (3.4e-9 N), wherever the mesh lies. The
-    // default sits a factor ~25 above it. (It was 100 ε E t L, L the mesh diagonal,
-    // when absolute positions put the floor at ~ε |x| E t per DOF.)
-    double h = 0.0;
-    for (const auto& tri : model.mesh().triangles)
-      for (int j = 0; j < 3; ++j)
-        h = std::max(h, (model.mesh().nodes[tri[(j + 1) % 3]] - model.mesh().nodes[tri[j]]).norm());
-    ho.absolute_tolerance = c.has("time.absolute_tolerance")
-                                ? c.real("time.absolute_tolerance")
-                                : 10.0 * std::numeric_limits<double>::epsilon() * c.real("material.E") *
-                                      c.real("material.thickness") * h *
-                                      std::sqrt(static_cast<double>(model.num_equations()));
-  }
+  const HhtOptions ho = read_hht_options(c, "time", model);
   ShellDynamicsOptions so;
-  so.inertia = inertia_options(c);
+  so.inertia = read_inertia_options(c);
   so.frame = c.string("inertia.frame") == "absolute" ? MotionFrame::absolute : MotionFrame::moving;
   LoadSet loads(model);
   add_dead_case_loads(c, model, loads, "in shell_dynamic", "the dynamic tangent");
@@ -581,13 +489,13 @@ DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool 
 
 std::vector<double> run_modal_case(const CaseFile& c, io::OutputDir& out) {
   const std::string name = c.string("case.name");
-  ShellModel model = build_model(c, false);
+  ShellModel model = build_shell_model(c, false);
   const int num_modes = static_cast<int>(c.integer("modal.num_modes"));
   if (num_modes >= model.num_equations())
     c.fail("modal.num_modes",
            fmt::format("must be below the number of free DOFs ({})", model.num_equations()));
   ShellDynamicsOptions o;
-  o.inertia = inertia_options(c);
+  o.inertia = read_inertia_options(c);
   o.drilling_inertia = 1.0;  // SPD mass (shell_dynamics.hpp)
   LoadSet loads(model);
   add_dead_case_loads(c, model, loads, "for a prestressed modal analysis", "the modal K");
