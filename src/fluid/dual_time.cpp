@@ -301,7 +301,8 @@ void DualTimeSolver::restore(const DualTimeState& s) {
   time_ = s.time;
   q_n_ = s.q_n;
   q_nm1_ = s.q_nm1;
-  bcs_.apply(grid_, q_n_);
+  // The ghost cells are the committed ones (a checkpoint stores them); applying the
+  // boundary conditions again here would change them against the uninterrupted run.
   q_ = q_n_;
   store_committed_sums();
   motion_.set_trial_at_rest(options_.dt, trial_order());

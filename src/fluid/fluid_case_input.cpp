@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -19,7 +20,8 @@ namespace {
 constexpr long kMaxCells = 100000;  // per direction: bounds every allocation made from grid sizes
 }  // namespace
 
-void declare_fluid_input_keys(CaseSchema& s) {
+void declare_fluid_input_keys(CaseSchema& s, const std::string& bc_table) {
+  const std::string& bc = bc_table;
   s.add(real_key("flow.mach", "free-stream Mach number M", "", std::nullopt)).required().positive();
   s.add(real_key("flow.reynolds", "Reynolds number based on flow.reference_length", "", 1e4)).positive();
   s.add(bool_key("flow.inviscid", "Euler equations (ignores flow.reynolds)", false));
@@ -95,11 +97,11 @@ void declare_fluid_input_keys(CaseSchema& s) {
       .non_negative();
   s.add(string_key("grid.interface[].face_b", "face of the second block", std::nullopt)).required();
 
-  s.add(table_array_key("bc", "boundary-condition settings of the patches named `name`"));
-  s.add(string_key("bc[].name", "patch name", std::nullopt)).required();
-  s.add(bool_key("bc[].isothermal", "wall: isothermal (else adiabatic)", false));
-  s.add(real_key("bc[].temperature", "wall temperature / T_inf (isothermal)", "", 1.0)).positive();
-  s.add(real_key("bc[].pressure", "outflow static pressure / p_inf", "", 1.0)).positive();
+  s.add(table_array_key(bc, "boundary-condition settings of the patches named `name`"));
+  s.add(string_key(bc + "[].name", "patch name", std::nullopt)).required();
+  s.add(bool_key(bc + "[].isothermal", "wall: isothermal (else adiabatic)", false));
+  s.add(real_key(bc + "[].temperature", "wall temperature / T_inf (isothermal)", "", 1.0)).positive();
+  s.add(real_key(bc + "[].pressure", "outflow static pressure / p_inf", "", 1.0)).positive();
 
   s.add(bool_key("numerics.preconditioning", "Weiss-Smith low-Mach preconditioning", true));
   s.add(real_key("numerics.preconditioning_floor", "reference velocity floor U_r >= value |u_inf|", "", 0.5))
@@ -369,8 +371,8 @@ SpatialOptions read_spatial_options(const CaseFile& c) {
 }
 
 void apply_bc_tables(const CaseFile& c, const MultiblockGrid& grid, const FreeStream& fs,
-                     BoundaryConditions& bcs) {
-  for (const auto& b : c.tables("bc")) {
+                     BoundaryConditions& bcs, const std::string& bc_table) {
+  for (const auto& b : c.tables(bc_table)) {
     const std::string name = b.string("name");
     int p = -1;
     for (int i = 0; i < static_cast<int>(grid.patches().size()); ++i)
@@ -382,6 +384,70 @@ void apply_bc_tables(const CaseFile& c, const MultiblockGrid& grid, const FreeSt
     pc.outflow_pressure = b.real("pressure") * fs.pressure;
     bcs.set_by_name(name, pc);
   }
+}
+
+void declare_inner_keys(CaseSchema& s) {
+  s.add(integer_key("inner.max_iterations", "inner (pseudo-time) iterations per step at most", 30))
+      .range(1, 100000);
+  s.add(real_key("inner.relative_tolerance", "inner convergence: residual drop of every equation", "", 1e-3))
+      .open_range(0.0, 1.0);
+  s.add(real_key("inner.absolute_tolerance", "inner convergence: L2 of R*/V of every equation", "", 1e-12))
+      .non_negative();
+  s.add(real_key("inner.cfl", "pseudo-time CFL", "", 20.0)).positive();
+  s.add(real_key("inner.cfl_start", "CFL of the first inner iteration of a step (ramp to inner.cfl)", "",
+                 20.0))
+      .positive();
+  s.add(integer_key("inner.cfl_ramp", "inner iterations of the CFL ramp (0: none)", 0)).range(0, 100000);
+  s.add(
+      string_key("inner.solver",
+                 "inner update: one AF-ADI sweep (seed) or a Newton step by GMRES with ADI as preconditioner "
+                 "(converges low-Mach steps where ADI alone stalls)",
+                 "adi", {"adi", "newton_krylov"}));
+  s.add(integer_key(
+            "inner.krylov_vectors",
+            "newton_krylov: GMRES products per Newton step (memory: this many solution-sized vectors)", 20))
+      .range(1, 200);
+  s.add(real_key("inner.krylov_tolerance", "newton_krylov: GMRES relative tolerance per Newton step", "",
+                 1e-2))
+      .open_range(0.0, 1.0);
+  s.add(real_key("inner.rounding_floor",
+                 "an equation has also converged at this many machine epsilons of its physical-time term "
+                 "(0: off)",
+                 "", 256.0))
+      .non_negative();
+  s.add(real_key("inner.pseudo_time_length",
+                 "L of the pseudo-time floor U_r >= L/(pi dt) in the pseudo-time term only (0: off)", "",
+                 0.0))
+      .non_negative();
+  s.add(bool_key("inner.bdf1_first_step", "first step by BDF1 (else BDF2 from rest)", true));
+  s.add(bool_key("inner.fail_on_unconverged", "stop (exit 3) at a step not converged at max_iterations",
+                 false));
+}
+
+DualTimeOptions read_dual_time_options(const CaseFile& c, double dt, const std::string& label) {
+  DualTimeOptions o;
+  o.dt = dt;
+  o.max_inner = static_cast<int>(c.integer("inner.max_iterations"));
+  o.relative_tolerance = c.real("inner.relative_tolerance");
+  o.absolute_tolerance = c.real("inner.absolute_tolerance");
+  o.cfl = c.real("inner.cfl");
+  o.cfl_start = std::min(c.real("inner.cfl_start"), o.cfl);
+  o.cfl_ramp = static_cast<int>(c.integer("inner.cfl_ramp"));
+  o.bdf1_first_step = c.boolean("inner.bdf1_first_step");
+  o.inner_solver =
+      c.string("inner.solver") == "newton_krylov" ? InnerSolver::newton_krylov : InnerSolver::adi;
+  o.krylov.restart = o.krylov.max_iterations = static_cast<int>(c.integer("inner.krylov_vectors"));
+  o.krylov.tolerance = c.real("inner.krylov_tolerance");
+  o.rounding_floor = c.real("inner.rounding_floor");
+  o.pseudo_time_length = c.real("inner.pseudo_time_length");
+  o.fail_on_unconverged = c.boolean("inner.fail_on_unconverged");
+  o.label = label;
+  try {
+    validate(o);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: [time]/[inner]: {}", c.file().string(), e.what()));
+  }
+  return o;
 }
 
 }  // namespace fsi::fluid

@@ -13,9 +13,12 @@
 
 #include <cstdint>
 
+#include <string>
 #include "core/case_file.hpp"
 #include "core/case_schema.hpp"
+
 #include "fluid/boundary_conditions.hpp"
+#include "fluid/dual_time.hpp"
 #include "fluid/flow_conditions.hpp"
 #include "fluid/multiblock_grid.hpp"
 #include "fluid/residual.hpp"
@@ -23,7 +26,8 @@
 namespace fsi::fluid {
 
 /// [flow], [grid], [[bc]] and the spatial-discretisation keys of [numerics].
-void declare_fluid_input_keys(CaseSchema& schema);
+/// `bc_table` names the [[bc]] array (fsi_plunge: "fluid_bc", its [[bc]] being the shell's).
+void declare_fluid_input_keys(CaseSchema& schema, const std::string& bc_table = "bc");
 
 /// [flow] → conditions (validated through make_free_stream; InputError naming the file).
 FlowConditions read_flow_conditions(const CaseFile& c);
@@ -38,8 +42,15 @@ std::uint64_t fluid_case_bytes_per_cell(bool viscous, bool unsteady);
 MultiblockGrid read_grid(const CaseFile& c, std::uint64_t bytes_per_cell);
 /// [numerics] preconditioning, MUSCL and Roe settings.
 SpatialOptions read_spatial_options(const CaseFile& c);
+/// [inner] keys of the dual-time inner iterations (fluid_unsteady, fsi_plunge):
+/// max_iterations, relative_tolerance, absolute_tolerance, cfl, cfl_start, cfl_ramp,
+/// solver, krylov_vectors, krylov_tolerance, rounding_floor, pseudo_time_length,
+/// bdf1_first_step, fail_on_unconverged.
+void declare_inner_keys(CaseSchema& schema);
+/// Those keys with the physical step Δt (validated: InputError naming the file).
+DualTimeOptions read_dual_time_options(const CaseFile& c, double dt, const std::string& label);
 /// Applies the [[bc]] tables to the patches they name (InputError for an unknown name).
 void apply_bc_tables(const CaseFile& c, const MultiblockGrid& grid, const FreeStream& fs,
-                     BoundaryConditions& bcs);
+                     BoundaryConditions& bcs, const std::string& bc_table = "bc");
 
 }  // namespace fsi::fluid

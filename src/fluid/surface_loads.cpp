@@ -139,4 +139,20 @@ LoadTotals SurfaceLoads::totals(const Vec3& x0, std::span<const Vec3> wall_veloc
   return t;
 }
 
+std::vector<Vec3> SurfaceLoads::face_velocities(const GridMotion& motion) const {
+  // A patch's velocities come in its face order, and the faces of one patch are listed
+  // in that order here (the constructor walks each patch once).
+  const auto& patches = motion.grid().patches();
+  std::vector<std::vector<Vec3>> per_patch(patches.size());
+  std::vector<std::size_t> used(patches.size(), 0);
+  std::vector<Vec3> v;
+  v.reserve(faces_.size());
+  for (const WallFace& f : faces_) {
+    const auto p = static_cast<std::size_t>(f.patch);
+    if (per_patch[p].empty()) per_patch[p] = motion.patch_face_velocities(patches[p]);
+    v.push_back(per_patch[p].at(used[p]++));
+  }
+  return v;
+}
+
 }  // namespace fsi::fluid

@@ -31,6 +31,7 @@
 #include <vector>
 
 #include "core/types.hpp"
+#include "fluid/grid_motion.hpp"
 #include "fluid/multiblock_grid.hpp"
 #include "fluid/residual.hpp"
 
@@ -105,6 +106,9 @@ class SurfaceLoads {
   /// Force and moment about `moment_point`; power from per-face wall velocities
   /// (`wall_velocity` empty: power 0; else one entry per face, InputError otherwise).
   LoadTotals totals(const Vec3& moment_point, std::span<const Vec3> wall_velocity = {}) const;
+  /// Velocity of each face (same order as faces()) of the grid motion's last trial step
+  /// (GridMotion::patch_face_velocities): the wall velocity of the power integral.
+  std::vector<Vec3> face_velocities(const GridMotion& motion) const;
 
  private:
   std::vector<WallFace> faces_;

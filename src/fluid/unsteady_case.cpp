@@ -12,6 +12,7 @@
 #include "core/log.hpp"
 #include "core/progress.hpp"
 #include "fluid/dual_time.hpp"
+#include "fluid/dual_time_checkpoint.hpp"
 #include "fluid/fluid_case.hpp"
 #include "fluid/fluid_case_input.hpp"
 #include "fluid/grid_motion.hpp"
@@ -46,41 +47,7 @@ void declare_fluid_unsteady_case(CaseSchema& s) {
   s.add(integer_key("time.steps", "physical steps in all", std::nullopt)).range(1, kMaxSteps);
   s.add(real_key("time.periods", "motion periods (instead of time.steps)", "", std::nullopt)).positive();
 
-  s.add(integer_key("inner.max_iterations", "inner (pseudo-time) iterations per step at most", 30))
-      .range(1, 100000);
-  s.add(real_key("inner.relative_tolerance", "inner convergence: residual drop of every equation", "", 1e-3))
-      .open_range(0.0, 1.0);
-  s.add(real_key("inner.absolute_tolerance", "inner convergence: L2 of R*/V of every equation", "", 1e-12))
-      .non_negative();
-  s.add(real_key("inner.cfl", "pseudo-time CFL", "", 20.0)).positive();
-  s.add(real_key("inner.cfl_start", "CFL of the first inner iteration of a step (ramp to inner.cfl)", "",
-                 20.0))
-      .positive();
-  s.add(integer_key("inner.cfl_ramp", "inner iterations of the CFL ramp (0: none)", 0)).range(0, 100000);
-  s.add(
-      string_key("inner.solver",
-                 "inner update: one AF-ADI sweep (seed) or a Newton step by GMRES with ADI as preconditioner "
-                 "(converges low-Mach steps where ADI alone stalls)",
-                 "adi", {"adi", "newton_krylov"}));
-  s.add(integer_key(
-            "inner.krylov_vectors",
-            "newton_krylov: GMRES products per Newton step (memory: this many solution-sized vectors)", 20))
-      .range(1, 200);
-  s.add(real_key("inner.krylov_tolerance", "newton_krylov: GMRES relative tolerance per Newton step", "",
-                 1e-2))
-      .open_range(0.0, 1.0);
-  s.add(real_key("inner.rounding_floor",
-                 "an equation has also converged at this many machine epsilons of its physical-time term "
-                 "(0: off)",
-                 "", 256.0))
-      .non_negative();
-  s.add(real_key("inner.pseudo_time_length",
-                 "L of the pseudo-time floor U_r >= L/(pi dt) in the pseudo-time term only (0: off)", "",
-                 0.0))
-      .non_negative();
-  s.add(bool_key("inner.bdf1_first_step", "first step by BDF1 (else BDF2 from rest)", true));
-  s.add(bool_key("inner.fail_on_unconverged", "stop (exit 3) at a step not converged at max_iterations",
-                 false));
+  declare_inner_keys(s);
 
   s.add(string_key("motion.type", "grid motion", "none", {"none", "plunge", "pitch", "deformation"}));
   s.add(real_key(
@@ -240,52 +207,15 @@ std::uint64_t fingerprint(const CaseFile& c, const MultiblockGrid& grid, const F
   return h;
 }
 
-std::vector<double> flatten(const std::vector<Vec3>& x) {
-  std::vector<double> v;
-  v.reserve(3 * x.size());
-  for (const Vec3& p : x) v.insert(v.end(), {p.x(), p.y(), p.z()});
-  return v;
-}
-
-using Rows = std::vector<std::vector<double>>;
-
-void put_rows(io::CheckpointWriter& w, const std::string& name, const Rows& rows) {
-  std::vector<double> flat;
-  for (const auto& r : rows) flat.insert(flat.end(), r.begin(), r.end());
-  w.put_int(name + ".rows", static_cast<std::int64_t>(rows.size()));
-  w.put_reals(name, flat);
-}
-
-Rows get_rows(io::CheckpointReader& r, const std::string& name, std::size_t columns) {
-  const std::size_t n = r.get_count(name + ".rows", 0);
-  const std::vector<double> flat = r.get_reals(name, r.bytes_left() / sizeof(double));
-  if (flat.size() != n * columns)
-    throw io::CheckpointError(
-        io::CheckpointError::Kind::corrupt,
-        fmt::format("--restart: checkpoint '{}': {} holds {} values, expected {} rows of {}", r.label(), name,
-                    flat.size(), n, columns));
-  Rows rows(n);
-  for (std::size_t i = 0; i < n; ++i)
-    rows[i].assign(flat.begin() + static_cast<std::ptrdiff_t>(i * columns),
-                   flat.begin() + static_cast<std::ptrdiff_t>((i + 1) * columns));
-  return rows;
-}
+using Rows = io::CheckpointRows;
 
 void write_checkpoint(const std::filesystem::path& file, std::uint64_t fp, const DualTimeState& st,
                       const Rows& step_rows, const Rows& load_rows, const std::vector<double>& vtk_steps) {
   std::filesystem::create_directories(file.parent_path());
   io::CheckpointWriter w(kCaseType, fp);
-  w.put_int("step", st.step);
-  w.put_real("time", st.time);
-  w.put_int("blocks", static_cast<std::int64_t>(st.q_n.block_count()));
-  for (int b = 0; b < st.q_n.block_count(); ++b) {
-    w.put_reals(fmt::format("q_n.{}", b), st.q_n.block(b).values());
-    w.put_reals(fmt::format("q_nm1.{}", b), st.q_nm1.block(b).values());
-    w.put_reals(fmt::format("x_n.{}", b), flatten(st.nodes_n[static_cast<std::size_t>(b)]));
-    w.put_reals(fmt::format("x_nm1.{}", b), flatten(st.nodes_nm1[static_cast<std::size_t>(b)]));
-  }
-  put_rows(w, "steps", step_rows);
-  put_rows(w, "loads", load_rows);
+  put_dual_time_state(w, st);
+  io::put_rows(w, "steps", step_rows);
+  io::put_rows(w, "loads", load_rows);
   w.put_reals("vtk_steps", vtk_steps);
   w.write(file);
 }
@@ -299,35 +229,10 @@ struct Resume {
 Resume read_checkpoint(const std::filesystem::path& file, std::uint64_t fp, const MultiblockGrid& grid,
                        const FreeStream& fs) {
   io::CheckpointReader r(file, kCaseType, fp);
-  const auto corrupt = [&](const std::string& what) {
-    return io::CheckpointError(io::CheckpointError::Kind::corrupt,
-                               fmt::format("--restart: checkpoint '{}' is corrupt: {}", r.label(), what));
-  };
   Resume s;
-  s.state.step = static_cast<int>(r.get_int("step"));
-  s.state.time = r.get_real("time");
-  if (s.state.step < 0 || !std::isfinite(s.state.time)) throw corrupt("step or time out of range");
-  if (r.get_int("blocks") != grid.block_count()) throw corrupt("block count");
-  s.state.q_n = FlowField(grid, fs.primitive);
-  s.state.q_nm1 = FlowField(grid, fs.primitive);
-  for (int b = 0; b < grid.block_count(); ++b) {
-    for (FlowField* f : {&s.state.q_n, &s.state.q_nm1}) {
-      auto dst = f->block(b).values();
-      const auto v = r.get_reals(fmt::format("{}.{}", f == &s.state.q_n ? "q_n" : "q_nm1", b), dst.size());
-      if (v.size() != dst.size()) throw corrupt(fmt::format("flow field of block {}", b));
-      std::copy(v.begin(), v.end(), dst.begin());
-    }
-    const std::size_t nodes = grid.block(b).real_nodes().size();
-    for (auto* x : {&s.state.nodes_n, &s.state.nodes_nm1}) {
-      const auto v = r.get_reals(fmt::format("{}.{}", x == &s.state.nodes_n ? "x_n" : "x_nm1", b), 3 * nodes);
-      if (v.size() != 3 * nodes) throw corrupt(fmt::format("nodes of block {}", b));
-      std::vector<Vec3> p(nodes);
-      for (std::size_t i = 0; i < nodes; ++i) p[i] = Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
-      x->push_back(std::move(p));
-    }
-  }
-  s.step_rows = get_rows(r, "steps", kStepColumns.size());
-  s.load_rows = get_rows(r, "loads", kLoadColumns.size());
+  s.state = get_dual_time_state(r, grid, fs);
+  s.step_rows = io::get_rows(r, "steps", kStepColumns.size());
+  s.load_rows = io::get_rows(r, "loads", kLoadColumns.size());
   s.vtk_steps = r.get_reals("vtk_steps", r.bytes_left() / sizeof(double));
   r.finish();
   return s;
@@ -344,28 +249,7 @@ UnsteadyCaseSummary run_fluid_unsteady_case(const CaseFile& c, io::OutputDir& ou
   const MotionInput motion = read_motion(c, grid);
   const TimeInput time = read_time(c, motion.frequency);
   const std::string name = c.string("case.name");
-  DualTimeOptions o;
-  o.dt = time.dt;
-  o.max_inner = static_cast<int>(c.integer("inner.max_iterations"));
-  o.relative_tolerance = c.real("inner.relative_tolerance");
-  o.absolute_tolerance = c.real("inner.absolute_tolerance");
-  o.cfl = c.real("inner.cfl");
-  o.cfl_start = std::min(c.real("inner.cfl_start"), o.cfl);
-  o.cfl_ramp = static_cast<int>(c.integer("inner.cfl_ramp"));
-  o.bdf1_first_step = c.boolean("inner.bdf1_first_step");
-  o.inner_solver =
-      c.string("inner.solver") == "newton_krylov" ? InnerSolver::newton_krylov : InnerSolver::adi;
-  o.krylov.restart = o.krylov.max_iterations = static_cast<int>(c.integer("inner.krylov_vectors"));
-  o.krylov.tolerance = c.real("inner.krylov_tolerance");
-  o.rounding_floor = c.real("inner.rounding_floor");
-  o.pseudo_time_length = c.real("inner.pseudo_time_length");
-  o.fail_on_unconverged = c.boolean("inner.fail_on_unconverged");
-  o.label = name;
-  try {
-    validate(o);
-  } catch (const InputError& e) {
-    throw InputError(fmt::format("{}: [time]/[inner]: {}", c.file().string(), e.what()));
-  }
+  const DualTimeOptions o = read_dual_time_options(c, time.dt, name);
   BoundaryConditions bcs(grid, fs, spatial.preconditioner);
   apply_bc_tables(c, grid, fs, bcs);
   std::optional<SurfaceLoads> loads;
@@ -449,16 +333,7 @@ UnsteadyCaseSummary run_fluid_unsteady_case(const CaseFile& c, io::OutputDir& ou
       if (motion.map) loads->update_geometry(grid);  // moment arms of the moved faces
       loads->from_residual(residual);
       std::vector<Vec3> v;
-      if (motion.map) {
-        std::vector<std::vector<Vec3>> per_patch(grid.patches().size());
-        std::vector<std::size_t> used(grid.patches().size(), 0);
-        for (const WallFace& f : loads->faces()) {
-          auto& pv = per_patch[static_cast<std::size_t>(f.patch)];
-          if (pv.empty())
-            pv = solver.motion().patch_face_velocities(grid.patches()[static_cast<std::size_t>(f.patch)]);
-          v.push_back(pv.at(used[static_cast<std::size_t>(f.patch)]++));
-        }
-      }
+      if (motion.map) v = loads->face_velocities(solver.motion());
       const LoadTotals t = loads->totals(moment_point, v);
       const LoadCoefficients k = coefficients(t, ref);
       load_rows.push_back({static_cast<double>(rep.step), rep.time, t.force.x(), t.force.y(), t.force.z(),

@@ -191,13 +191,24 @@ Section make_section(const WingGridSpec& s, const WingGridIndices& ix) {
 }  // namespace
 
 const std::vector<std::string>& wing_levels() {
-  static const std::vector<std::string> levels = {"coarse", "medium", "seed"};
+  static const std::vector<std::string> levels = {"tiny", "coarse", "medium", "seed"};
   return levels;
 }
 
 WingGridSpec wing_level(std::string_view level) {
   WingGridSpec s;
   s.name = fmt::format("wing_{}", level);
+  if (level == "tiny") {  // 32 x 12 x 10 = 3,840 cells: coupled-case tests only (not resolved)
+    s.n_surface = 24;
+    s.n_wake = 4;
+    s.n_normal = 12;
+    s.n_span = 5;
+    s.n_tip = 2;
+    s.n_outboard = 3;
+    s.farfield = 15.0;
+    s.first_height = 2e-3 * s.chord;
+    return s;
+  }
   if (level == "coarse") return s;  // 80 x 28 x 22 = 49,280 cells
   if (level == "medium") {          // 112 x 44 x 34 = 167,552 cells
     s.n_surface = 80;

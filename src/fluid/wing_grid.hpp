@@ -77,7 +77,8 @@ struct WingGridSpec {
   int n_outboard = 8;                // cells from the tip to the span far field
 };
 
-/// Named resolution levels: "coarse" (~50k cells, tests and CI), "medium"
+/// Named resolution levels: "tiny" (3,840 cells: coupled-case tests, far from
+/// resolved), "coarse" (~50k cells, tests and CI), "medium"
 /// (~160k) and "seed" (389,400 cells, the seed's §4.1 cell count).
 const std::vector<std::string>& wing_levels();
 /// Spec of a named level (chord, span as above); throws InputError naming the

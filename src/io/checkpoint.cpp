@@ -296,4 +296,26 @@ void CheckpointReader::finish() const {
          fmt::format("{} bytes of records were not read (written by a different program?)", end_ - pos_));
 }
 
+void put_rows(CheckpointWriter& w, const std::string& name, const CheckpointRows& rows) {
+  std::vector<double> flat;
+  for (const auto& r : rows) flat.insert(flat.end(), r.begin(), r.end());
+  w.put_int(name + ".rows", static_cast<std::int64_t>(rows.size()));
+  w.put_reals(name, flat);
+}
+
+CheckpointRows get_rows(CheckpointReader& r, const std::string& name, std::size_t columns) {
+  const std::size_t n = r.get_count(name + ".rows", 0);
+  const std::vector<double> flat = r.get_reals(name, r.bytes_left() / sizeof(double));
+  if (flat.size() != n * columns)
+    throw CheckpointError(
+        CheckpointError::Kind::corrupt,
+        fmt::format("--restart: checkpoint '{}': {} holds {} values, expected {} rows of {}", r.label(), name,
+                    flat.size(), n, columns));
+  CheckpointRows rows(n);
+  for (std::size_t i = 0; i < n; ++i)
+    rows[i].assign(flat.begin() + static_cast<std::ptrdiff_t>(i * columns),
+                   flat.begin() + static_cast<std::ptrdiff_t>((i + 1) * columns));
+  return rows;
+}
+
 }  // namespace fsi::io

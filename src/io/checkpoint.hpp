@@ -130,4 +130,11 @@ class CheckpointReader {
   std::size_t pos_ = 0, end_ = 0;
 };
 
+/// A table of equal-length rows (history rows of a run) as two records: "<name>.rows"
+/// (the count) and "<name>" (the values row by row).
+using CheckpointRows = std::vector<std::vector<double>>;
+void put_rows(CheckpointWriter& w, const std::string& name, const CheckpointRows& rows);
+/// The table put_rows wrote; CheckpointError (corrupt) unless it holds whole rows of `columns`.
+CheckpointRows get_rows(CheckpointReader& r, const std::string& name, std::size_t columns);
+
 }  // namespace fsi::io
