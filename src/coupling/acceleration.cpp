@@ -79,6 +79,29 @@ AitkenRelaxation::AitkenRelaxation(double omega_max, const ConvergenceMeasure& m
         fmt::format("Aitken relaxation: omega_max = {} is not allowed; it must be > 0", omega_max));
 }
 
+const std::vector<double>& AcceleratorState::get(const std::string& name, long size) const {
+  for (const auto& [n, v] : arrays)
+    if (n == name) {
+      if (size >= 0 && static_cast<long>(v.size()) != size)
+        throw InputError(
+            fmt::format("accelerator state: '{}' holds {} values, expected {}", name, v.size(), size));
+      return v;
+    }
+  throw InputError(fmt::format("accelerator state: no array '{}' (a state of another method?)", name));
+}
+
+AcceleratorState AitkenRelaxation::save() const {
+  AcceleratorState s;
+  s.arrays.push_back({"aitken", {omega_, started_ ? 1.0 : 0.0}});
+  return s;
+}
+
+void AitkenRelaxation::restore(const AcceleratorState& s) {
+  const auto& v = s.get("aitken", 2);
+  omega_ = v[0];
+  started_ = v[1] != 0.0;
+}
+
 void AitkenRelaxation::on_begin_step() {
   // Küttler & Wall (2008) §4.2: start from the last factor, bounded by ω_max.
   omega_ = started_ ? std::copysign(std::min(omega_max_, std::abs(omega_)), omega_) : omega_max_;

@@ -20,11 +20,22 @@
 // disables that measure.
 
 #include <memory>
+#include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "core/types.hpp"
 
 namespace fsi::coupling {
+
+/// What an accelerator carries from one time step to the next, as named real arrays
+/// (opaque to the driver; for checkpoint/restart of a coupled run).
+struct AcceleratorState {
+  std::vector<std::pair<std::string, std::vector<double>>> arrays;
+  /// The array named `name`; InputError naming it when absent or not of `size` (≥ 0).
+  const std::vector<double>& get(const std::string& name, long size = -1) const;
+};
 
 struct ConvergenceMeasure {
   double absolute = 0.0;  // atol on ‖r‖ (0: not used)
@@ -55,6 +66,11 @@ class Accelerator {
   double residual_norm() const { return residual_norm_; }
   double relative_residual() const { return relative_residual_; }
   const ConvergenceMeasure& measure() const { return measure_; }
+
+  /// The state carried between time steps (call between steps, not inside one).
+  virtual AcceleratorState save() const { return {}; }
+  /// Restores a saved state (InputError for one of another method or size).
+  virtual void restore(const AcceleratorState&) {}
 
  protected:
   virtual void on_begin_step() {}
@@ -89,6 +105,8 @@ class AitkenRelaxation final : public Accelerator {
   AitkenRelaxation(double omega_max, const ConvergenceMeasure& measure);
   /// The factor used in the last accelerate() call.
   double omega() const { return omega_; }
+  AcceleratorState save() const override;
+  void restore(const AcceleratorState& s) override;
 
  private:
   void on_begin_step() override;

@@ -35,6 +35,49 @@ VecX IqnIls::scale(const VecX& v) const {
 
 void IqnIls::on_begin_step() {}
 
+AcceleratorState IqnIls::save() const {
+  AcceleratorState s;
+  const auto n = v_.empty() ? 0 : v_.front().dr.size();
+  s.arrays.push_back({"iqn_ils",
+                      {static_cast<double>(step_), static_cast<double>(filtered_),
+                       static_cast<double>(v_.size()), static_cast<double>(n)}});
+  std::vector<double> dr, dx, steps;
+  for (std::size_t j = 0; j < v_.size(); ++j) {
+    dr.insert(dr.end(), v_[j].dr.data(), v_[j].dr.data() + n);
+    dx.insert(dx.end(), v_[j].dx_tilde.data(), v_[j].dx_tilde.data() + n);
+    steps.push_back(step_of_[j]);
+  }
+  s.arrays.push_back({"iqn_ils.dr", dr});
+  s.arrays.push_back({"iqn_ils.dx_tilde", dx});
+  s.arrays.push_back({"iqn_ils.steps", steps});
+  s.arrays.push_back(
+      {"iqn_ils.weights", std::vector<double>(weights_.data(), weights_.data() + weights_.size())});
+  return s;
+}
+
+void IqnIls::restore(const AcceleratorState& s) {
+  const auto& meta = s.get("iqn_ils", 4);
+  const auto m = static_cast<long>(meta[2]), n = static_cast<long>(meta[3]);
+  if (m < 0 || n < 0 || meta[2] != static_cast<double>(m) || meta[3] != static_cast<double>(n))
+    throw InputError("IQN-ILS state: column count or size is not a non-negative integer");
+  const auto& dr = s.get("iqn_ils.dr", m * n);
+  const auto& dx = s.get("iqn_ils.dx_tilde", m * n);
+  const auto& steps = s.get("iqn_ils.steps", m);
+  const auto& w = s.get("iqn_ils.weights");
+  v_.clear();
+  step_of_.clear();
+  for (long j = 0; j < m; ++j) {
+    Column c{Eigen::Map<const VecX>(dr.data() + j * n, n), Eigen::Map<const VecX>(dx.data() + j * n, n)};
+    v_.push_back(std::move(c));
+    step_of_.push_back(static_cast<int>(steps[static_cast<std::size_t>(j)]));
+  }
+  weights_ = Eigen::Map<const VecX>(w.data(), static_cast<Eigen::Index>(w.size()));
+  step_ = static_cast<int>(meta[0]);
+  filtered_ = static_cast<int>(meta[1]);
+  q_.resize(n, 0);
+  r_.resize(0, 0);
+}
+
 void IqnIls::on_end_step() {
   ++step_;
   // Keep the columns of the last q completed steps.

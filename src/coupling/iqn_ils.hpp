@@ -44,6 +44,10 @@ class IqnIls final : public Accelerator {
   int columns() const { return static_cast<int>(v_.size()); }
   /// Columns deleted by the filter so far (diagnostics).
   int filtered_columns() const { return filtered_; }
+  /// Columns (unscaled), their steps, the step counter and the weights: the QR
+  /// factorisation is rebuilt from them at the first iteration of every step anyway.
+  AcceleratorState save() const override;
+  void restore(const AcceleratorState& s) override;
 
  private:
   struct Column {

@@ -76,6 +76,22 @@ void MeshDeformation::add_centre(int s) {
   is_centre_[static_cast<std::size_t>(s)] = 1;
 }
 
+void MeshDeformation::restore_centres(std::span<const int> centres) {
+  std::vector<char> seen(surface_.size(), 0);
+  for (int s : centres) {
+    if (s < 0 || static_cast<std::size_t>(s) >= surface_.size() || seen[static_cast<std::size_t>(s)])
+      throw InputError(fmt::format("mesh deformation: stored centre {} is out of range [0, {}) or repeated",
+                                   s, surface_.size()));
+    seen[static_cast<std::size_t>(s)] = 1;
+  }
+  if (static_cast<int>(centres.size()) > options_.max_centres)
+    throw InputError(fmt::format("mesh deformation: {} stored centres exceed max_centres = {}",
+                                 centres.size(), options_.max_centres));
+  centres_.clear();
+  std::fill(is_centre_.begin(), is_centre_.end(), 0);
+  for (int s : centres) add_centre(s);
+}
+
 void MeshDeformation::solve_coefficients(std::span<const Vec3> d) {
   const auto n = static_cast<Eigen::Index>(centres_.size());
   MatX rhs(n, 3);

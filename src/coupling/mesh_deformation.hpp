@@ -67,6 +67,10 @@ class MeshDeformation {
 
   const DeformationReport& last_report() const { return report_; }
   const std::vector<int>& centres() const { return centres_; }
+  /// Selects these centres (surface indices, in this order) instead of the current
+  /// ones: the factorisation is then that of a run that chose them (restart).
+  /// InputError for an index out of range or repeated; NumericalError as add_centre.
+  void restore_centres(std::span<const int> centres);
   /// The elastic interpolant s at a point (after deform()).
   Vec3 elastic_displacement(const Vec3& x) const;
 
