@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <map>
 #include <unordered_map>
 
 #include "core/error.hpp"
@@ -18,16 +19,26 @@ FluidParticipant::FluidParticipant(fluid::DualTimeSolver& solver, const fluid::R
       loads_(solver.grid(), options_.wall_patches) {
   const fluid::MultiblockGrid& grid = solver.grid();
   if (loads_.faces().empty()) throw InputError("fluid participant: the wall patches have no faces");
-  // Wall nodes: the four corners of every wall face, each node once.
+  // Wall nodes: the four corners of every wall face, each node once. Grid nodes at the
+  // same position (the closed trailing edge and the collapsed tip of a C-H wing grid
+  // have an upper and a lower node there) are one surface point: they move together
+  // and their loads add (exactly coincident coordinates; nearly coincident ones are
+  // left to the point-set check of the interpolations, which names them).
   std::unordered_map<long long, int> index;
+  std::map<std::array<double, 3>, int> by_position;
   const auto node_of = [&](int b, const std::array<int, 3>& n) {
     const auto& blk = grid.block(b);
     const std::ptrdiff_t id = n[0] + static_cast<std::ptrdiff_t>(blk.ni() + 1) *
                                          (n[1] + static_cast<std::ptrdiff_t>(blk.nj() + 1) * n[2]);
     const long long key = (static_cast<long long>(b) << 40) + id;
-    auto [it, added] = index.try_emplace(key, static_cast<int>(surface_nodes_.size()));
-    if (added) surface_nodes_.push_back({b, id});
-    return it->second;
+    auto it = index.find(key);
+    if (it != index.end()) return it->second;
+    const Vec3 x = blk.real_nodes()[static_cast<std::size_t>(id)];
+    auto [pos, added] = by_position.try_emplace({x.x(), x.y(), x.z()}, static_cast<int>(surface_.size()));
+    if (added) surface_.push_back(x);
+    surface_nodes_.push_back({b, id, pos->second});
+    index.emplace(key, pos->second);
+    return pos->second;
   };
   for (const fluid::WallFace& f : loads_.faces()) {
     const auto& lay = grid.block(f.block).layout();
@@ -50,9 +61,6 @@ FluidParticipant::FluidParticipant(fluid::DualTimeSolver& solver, const fluid::R
     const auto x = grid.block(b).real_nodes();
     volume.insert(volume.end(), x.begin(), x.end());
   }
-  for (const NodeRef& n : surface_nodes_)
-    surface_.push_back(
-        volume[block_offset_[static_cast<std::size_t>(n.block)] + static_cast<std::size_t>(n.node)]);
   deformation_ = std::make_unique<MeshDeformation>(surface_, volume, options_.deformation);
   map_ = std::make_unique<InterfaceMap>(plate_nodes, plate_triangles, surface_, options_.map);
   work_ = solver.solution();
@@ -92,7 +100,7 @@ VecX FluidParticipant::solve(const VecX& x) {
   loads_.update_geometry(grid);
   loads_.from_residual(residual_);
   const Mat3 rt = rigid.rotation.transpose();
-  std::vector<Vec3> f_nodes(surface_nodes_.size(), Vec3::Zero());
+  std::vector<Vec3> f_nodes(surface_.size(), Vec3::Zero());
   total_force_.setZero();
   for (std::size_t f = 0; f < loads_.faces().size(); ++f) {
     const Vec3 force = loads_.tractions()[f] * loads_.faces()[f].area;
@@ -100,6 +108,7 @@ VecX FluidParticipant::solve(const VecX& x) {
     const Vec3 body = rt * force;
     for (int c : face_corners_[f]) f_nodes[static_cast<std::size_t>(c)] += 0.25 * body;
   }
+  totals_ = loads_.totals(options_.moment_point, loads_.face_velocities(solver_.motion()));
   const PlateLoads pl = map_->plate_loads(f_nodes, theta);
   VecX out(6 * np);
   for (int a = 0; a < np; ++a) {

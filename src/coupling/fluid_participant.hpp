@@ -42,6 +42,8 @@ struct FluidParticipantOptions {
   InterfaceMapOptions map;
   /// Prescribed body motion at time t (identity at the grid's reference time).
   std::function<RigidMotion(double t)> rigid;
+  /// Point the total moment of last_totals() is taken about (absolute axes, grid units).
+  Vec3 moment_point = Vec3::Zero();
 };
 
 class FluidParticipant final : public CouplingParticipant {
@@ -63,6 +65,11 @@ class FluidParticipant final : public CouplingParticipant {
   const std::vector<Vec3>& surface_reference() const { return surface_; }
   /// Total wall force and the last step report of the fluid.
   const Vec3& last_total_force() const { return total_force_; }
+  /// Force, moment (about options.moment_point) and power −∫ t·v_wall dA of the wall
+  /// patches on the last trial grid (absolute axes; power from the faces' BDF velocities).
+  const fluid::LoadTotals& last_totals() const { return totals_; }
+  const fluid::SurfaceLoads& surface_loads() const { return loads_; }
+  MeshDeformation& deformation() { return *deformation_; }
   const fluid::StepReport& last_report() const { return report_; }
   const DeformationReport& last_deformation() const { return deformation_->last_report(); }
 
@@ -70,19 +77,21 @@ class FluidParticipant final : public CouplingParticipant {
   struct NodeRef {
     int block;
     std::ptrdiff_t node;  // index into the block's real nodes
+    int point;            // its surface point (coincident grid nodes share one)
   };
   fluid::DualTimeSolver& solver_;
   const fluid::Residual& residual_;
   FluidParticipantOptions options_;
   fluid::SurfaceLoads loads_;
   std::vector<NodeRef> surface_nodes_;
-  std::vector<Vec3> surface_;                     // reference positions of surface_nodes_
-  std::vector<std::array<int, 4>> face_corners_;  // per wall face: indices into surface_nodes_
+  std::vector<Vec3> surface_;                     // reference positions of the surface points
+  std::vector<std::array<int, 4>> face_corners_;  // per wall face: indices into surface_
   std::vector<std::size_t> block_offset_;         // first volume point of each block
   std::unique_ptr<MeshDeformation> deformation_;
   std::unique_ptr<InterfaceMap> map_;
   fluid::FlowField work_, r_;
   Vec3 total_force_ = Vec3::Zero();
+  fluid::LoadTotals totals_;
   fluid::StepReport report_;
 };
 
