@@ -1,5 +1,6 @@
 #include "app/case_registry.hpp"
 
+#include "app/coupled_cases.hpp"
 #include "app/dynamic_cases.hpp"
 #include "app/fluid_cases.hpp"
 #include "app/structure_cases.hpp"
@@ -21,6 +22,7 @@ const std::vector<CaseType>& case_types() {
     t.push_back(shell_modal_case_type());
     t.push_back(fluid_steady_case_type());
     t.push_back(fluid_unsteady_case_type());
+    t.push_back(fsi_plunge_case_type());
     return t;
   }();
   return types;

@@ -14,6 +14,10 @@ add_library(fsi_coupling STATIC
   shell_participant.cpp
   fluid_participant.cpp
   body_frame.cpp
+  dimensional_fluid.cpp
+  # the fsi_plunge case
+  plunge_checkpoint.cpp
+  plunge_case.cpp
 )
 target_include_directories(fsi_coupling PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fsi_coupling PUBLIC fsi_core fsi_structure fsi_fluid PRIVATE fsi_options)

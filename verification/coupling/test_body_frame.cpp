@@ -11,7 +11,9 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "coupling/acceleration.hpp"
 #include "coupling/body_frame.hpp"
+#include "coupling/coupled_step.hpp"
 #include "coupling/shell_participant.hpp"
 #include "io/surface_mesher.hpp"
 #include "structure/boundary_conditions.hpp"
@@ -110,4 +112,77 @@ TEST(BodyFrame, PlungingCantileverRootIsAtRestAndTheTipLags) {
   // deflection of the order of z0 (ω below the first mode), not zero.
   EXPECT_GT(tip, 1e-4);
   fsi::testing::report("body frame: plunging strip", "max |w_tip,body| (m)", tip, 0.0, true);
+}
+
+// Issue 12 item 4: the fluid load and the inertial load of the moving support each enter
+// the shell once. The fluid is replaced by a known load (a constant body-frame force on
+// every node, as a uniform pressure would give), driven through the whole coupled path
+// (CoupledStepper → BodyFrameStructure → ShellParticipant); the same plunging strip
+// integrated directly with that load as a nodal force must give the same tip history.
+// A load entering twice, or the frame's inertial load added again by the coupling,
+// would change the tip response by O(1).
+TEST(BodyFrame, AnalyticFluidLoadEntersTheShellOnce) {
+  const io::TriMesh mesh = fsi::testing::cantilever_strip_mesh();
+  const double z0 = 0.01, omega = 2.0 * std::numbers::pi * 5.0, dt = 1e-3;
+  auto plunge = std::make_shared<structure::PlungeMotion>(z0, omega, 0.0, Vec3::UnitZ());
+  structure::HhtOptions ho = fsi::testing::cantilever_strip_hht();
+  ho.alpha = -0.05;
+  const Vec3 f_node(0.0, 0.0, 0.02);  // N per node, body frame = absolute for a plunge
+  const auto rigid = [&](double t) {
+    RigidMotion r;
+    r.translation = plunge->displacement(t);
+    return r;
+  };
+  class KnownLoad final : public CouplingParticipant {
+   public:
+    explicit KnownLoad(VecX f) : f_(std::move(f)) {}
+    VecX solve(const VecX&) override { return f_; }
+    void commit() override {}
+
+   private:
+    VecX f_;
+  };
+  structure::ShellModel m_coupled = fsi::testing::cantilever_strip();
+  structure::ShellModel m_direct = fsi::testing::cantilever_strip();
+  const int nodes = m_coupled.num_nodes();
+  VecX loads = VecX::Zero(6 * nodes);
+  for (int a = 0; a < nodes; ++a) loads.segment<3>(6 * a) = f_node;
+  structure::ShellTimeStepper coupled_shell(m_coupled, plunge, {}, ho);
+  coupled_shell.start();
+  ShellParticipant absolute(coupled_shell, dt);
+  BodyFrameStructure body(absolute, mesh.nodes, rigid, 0.0, dt);
+  KnownLoad fluid(loads);
+  ConvergenceMeasure cm;
+  cm.relative = 1e-12;
+  ConstantRelaxation plain(1.0, cm);
+  CoupledStepper stepper(fluid, body, plain, CoupledStepOptions{}, VecX::Zero(6 * nodes));
+
+  structure::ShellTimeStepper direct(m_direct, plunge, {}, ho);
+  direct.start();
+  direct.set_external_force(std::vector<Vec3>(static_cast<std::size_t>(nodes), f_node));
+  structure::ShellTimeStepper unloaded(m_direct, plunge, {}, ho);
+  unloaded.start();
+  const int tip = m_coupled.node_group("corner_11").front();
+  double diff = 0.0, scale = 0.0, load_effect = 0.0;
+  for (int n = 0; n < 60; ++n) {
+    (void)stepper.advance();
+    direct.advance(dt);
+    direct.commit();
+    unloaded.advance(dt);
+    unloaded.commit();
+    const double wc = coupled_shell.displacements()[static_cast<std::size_t>(tip)].z();
+    const double wd = direct.displacements()[static_cast<std::size_t>(tip)].z();
+    const double wu = unloaded.displacements()[static_cast<std::size_t>(tip)].z();
+    diff = std::max(diff, std::abs(wc - wd));
+    scale = std::max(scale, std::abs(wd));
+    load_effect = std::max(load_effect, std::abs(wd - wu));
+  }
+  // Same equations, Newton converged to the HHT tolerance (relative 1e-12) along two
+  // paths (the coupled one redoes each step once more from the previous trial).
+  EXPECT_TRUE(fsi::testing::report_at_most("body frame: known load, coupled vs direct",
+                                           "max |dw_tip| / max |w_tip|", diff / scale, 1e-9));
+  // The load matters: the comparison would catch it entering twice or not at all.
+  EXPECT_GT(load_effect, 1e3 * diff);
+  fsi::testing::report("body frame: known load", "max |w_tip(load) - w_tip(no load)| (m)", load_effect, 0.0,
+                       true);
 }

@@ -1,0 +1,203 @@
+// The fsi_plunge case (plunge_case.hpp) on a CI-sized wing (the "tiny" wing grid,
+// 3,840 cells, and a 2 × 4-cell plate; not a resolved flow — the Heathcote runs use
+// the coarse level and up): every coupled step converges; the SI forces of the
+// history and its coefficients agree with the hand-computed water units (ρU²A/2 with
+// A = c s); restart is bit for bit and a checkpoint of another case is refused; bad
+// input is named and writes nothing.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "coupling/plunge_case.hpp"
+#include "io/checkpoint.hpp"
+#include "support/report.hpp"
+
+using namespace fsi;
+namespace fs = std::filesystem;
+
+namespace {
+
+CaseSchema schema() {
+  CaseSchema s;
+  s.add(string_key("case.type", "", std::nullopt, {"fsi_plunge"})).required();
+  s.add(string_key("case.name", "", "case"));
+  s.add(string_key("case.description", "", ""));
+  coupling::declare_fsi_plunge_case(s);
+  return s;
+}
+
+// 16 steps per period at kG = 1.82 (f = 1.738 Hz); `periods` 1/16 per step.
+std::string case_text(double periods, const std::string& extra = "", double E = 193e9) {
+  return fmt::format(R"(
+[case]
+type = "fsi_plunge"
+name = "wing"
+[mesh]
+type = "plate"
+lx = 0.1
+ly = 0.3
+nx = 2
+ny = 4
+[material]
+E = {}
+nu = 0.29
+thickness = 0.001
+density = 15000.0
+[[bc]]
+group = "ymin"
+type = "clamped"
+[flow]
+mach = 0.05
+[grid]
+generator = "wing"
+level = "tiny"
+[inner]
+solver = "newton_krylov"
+max_iterations = 10
+relative_tolerance = 1e-3
+cfl = 5.0
+cfl_start = 5.0
+[motion]
+amplitude = 0.0175
+kG = 1.82
+chord = 0.1
+phase = 90.0
+[time]
+steps_per_period = 16
+periods = {}
+[coupling]
+accelerator = "iqn_ils"
+relative_tolerance = 1e-4
+max_subiterations = 30
+[response]
+periods = 0.125
+[output]
+checkpoint_every = 1
+{}
+)",
+                     E, periods, extra);
+}
+
+std::vector<coupling::PlungeRunSummary> run(const std::string& text, const fs::path& dir, bool restart = false) {
+  static const CaseSchema s = schema();
+  const CaseFile c = CaseFile::parse(text, "wing.toml", s);
+  io::OutputDir out(dir);
+  return coupling::run_fsi_plunge_case(c, out, restart);
+}
+
+std::string bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("fsi_plunge_case_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+std::vector<std::vector<double>> read_csv(const fs::path& p, std::vector<std::string>& header) {
+  std::ifstream in(p);
+  std::string line;
+  std::getline(in, line);
+  std::stringstream hs(line);
+  for (std::string h; std::getline(hs, h, ',');) header.push_back(h);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::stringstream ls(line);
+    std::vector<double> r;
+    for (std::string v; std::getline(ls, v, ',');) r.push_back(std::stod(v));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST(PlungeCase, ConvergesWithWaterUnitsAndRestartsBitForBit) {
+  const fs::path full = fresh("full"), part = fresh("part");
+  const auto s = run(case_text(3.0 / 16.0), full);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].unconverged_steps, 0);
+  fsi::testing::report("fsi_plunge tiny wing, IQN-ILS", "mean sub-iterations", s[0].mean_subiterations, 0.0,
+                       true);
+  std::vector<std::string> h;
+  const auto rows = read_csv(full / "wing_history.csv", h);
+  ASSERT_EQ(rows.size(), 3u);
+  const auto col = [&](const std::string& name) {
+    const auto it = std::find(h.begin(), h.end(), name);
+    EXPECT_NE(it, h.end()) << name;
+    return static_cast<std::size_t>(it - h.begin());
+  };
+  // C_T = −F_x/q A and C_L = F_z/q A with q = ½ρU² = 45 Pa and A = c s = 0.03 m²
+  // (hand values; the fluid's non-dimensional force times ρU²L² on the one side, its
+  // coefficient on the other): agreement to the CSV's 17 significant digits.
+  for (const auto& r : rows) {
+    EXPECT_EQ(r[col("coupling_converged")], 1.0);
+    const double q_a = 0.5 * 1000.0 * 0.09 * 0.03;
+    EXPECT_NEAR(r[col("C_T")], -r[col("Fx")] / q_a, 1e-12 * std::abs(r[col("Fz")] / q_a));
+    EXPECT_NEAR(r[col("C_L")], r[col("Fz")] / q_a, 1e-12 * std::abs(r[col("Fz")] / q_a));
+    // The root moves as prescribed: z0 cos(2π f t).
+    EXPECT_NEAR(r[col("root_z")], 0.0175 * std::cos(2.0 * std::numbers::pi * 1.82 * 0.3 / (std::numbers::pi * 0.1) *
+                                                     r[col("time")]),
+                1e-15);
+  }
+  // Restart: 2 steps, then --restart to 3: the same bytes.
+  run(case_text(2.0 / 16.0), part);
+  run(case_text(3.0 / 16.0), part, true);
+  for (const char* f : {"wing_history.csv", "wing_summary.csv", "wing.checkpoint"})
+    EXPECT_TRUE(bytes(full / f) == bytes(part / f)) << f << " differs after a restart";
+  // Another structure: the checkpoint is refused as another case's.
+  try {
+    run(case_text(4.0 / 16.0, "", 70e9), part, true);
+    ADD_FAILURE() << "restart with another material did not fail";
+  } catch (const io::CheckpointError& e) {
+    EXPECT_EQ(e.kind(), io::CheckpointError::Kind::other_case) << e.what();
+  }
+  if (!::testing::Test::HasFailure()) {
+    fs::remove_all(full);
+    fs::remove_all(part);
+  }
+}
+
+TEST(PlungeCase, BadInputIsNamedAndWritesNothing) {
+  const auto fails_with = [](const std::string& text, const std::string& key) {
+    const fs::path dir = fresh("bad");
+    try {
+      run(text, dir);
+      ADD_FAILURE() << "no error for " << key;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+    bool written = false;
+    if (fs::exists(dir))
+      for (const auto& f : fs::recursive_directory_iterator(dir))
+        if (f.is_regular_file()) written = true;
+    EXPECT_FALSE(written) << key;
+    fs::remove_all(dir);
+  };
+  std::string t = case_text(0.125);
+  t.replace(t.find("mach = 0.05"), 11, "mach = 0.05\nreynolds = 3e4");
+  fails_with(t, "flow.reynolds");
+  t = case_text(0.125);
+  t.replace(t.find("[response]\nperiods = 0.125"), 26, "[response]\nperiods = 0.5");
+  fails_with(t, "response.periods");
+  t = case_text(0.125);
+  t.replace(t.find("kG = 1.82"), 9, "kG = 1.82\nfrequency = 2.0");
+  fails_with(t, "motion.frequency");
+  fails_with(case_text(0.125, "tip_group = \"nowhere\""), "output.tip_group");
+  t = case_text(0.125);
+  t.replace(t.find("level = \"tiny\""), 14, "level = \"huge\"");
+  fails_with(t, "huge");
+}
