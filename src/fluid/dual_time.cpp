@@ -203,16 +203,18 @@ StepReport DualTimeSolver::iterate() {
     if (it == 0) {
       rep.first = l2;
       rep.rounding_floor = rounding_floor(time_coefficient);
+      if (!options_.relative_to_step_start || !step_reference_) step_reference_ = l2;
     }
     rep.last = l2;
     rep.inner_iterations = it;
     // The relative criterion of a momentum component refers to the largest first
     // momentum residual (the components share one scale; w of a 2D flow starts at
     // rounding noise and could never drop by a factor of its own).
-    const double first_momentum = rep.first.segment<3>(1).maxCoeff();
+    const Vec5& reference = *step_reference_;
+    const double first_momentum = reference.segment<3>(1).maxCoeff();
     bool done = true;
     for (int e = 0; e < 5; ++e) {
-      const double first = e >= 1 && e <= 3 ? first_momentum : rep.first[e];
+      const double first = e >= 1 && e <= 3 ? first_momentum : reference[e];
       done = done && (l2[e] <= options_.absolute_tolerance || l2[e] <= options_.relative_tolerance * first ||
                       l2[e] <= rep.rounding_floor[e]);
     }
@@ -264,6 +266,7 @@ void DualTimeSolver::restart_trial() {
 }
 
 void DualTimeSolver::commit() {
+  step_reference_.reset();
   std::swap(q_nm1_, q_n_);
   q_n_ = q_;  // same sizes: no reallocation
   motion_.commit();
@@ -297,6 +300,7 @@ void DualTimeSolver::restore(const DualTimeState& s) {
       throw InputError(fmt::format("DualTimeSolver::restore: block {} of the state does not match block '{}'",
                                    b, grid_.block(b).name()));
   motion_.restore(s.nodes_n, s.nodes_nm1, s.step);
+  step_reference_.reset();
   step_ = s.step;
   time_ = s.time;
   q_n_ = s.q_n;

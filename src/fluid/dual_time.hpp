@@ -38,6 +38,7 @@
 // All work storage (residual, local steps, ADI sweeps, BDF sums) is allocated once.
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -86,6 +87,11 @@ struct DualTimeOptions {
   /// GMRES controls of the newton_krylov inner solver (restart, products per Newton
   /// step, forcing tolerance); unused by adi.
   KrylovOptions krylov;
+  /// Relative criterion against the first residual of the step's first iterate() call
+  /// (kept until commit) instead of each call's own: a coupling sub-iteration redoes the
+  /// step warm-started from the previous one, whose small first residual would make a
+  /// per-call drop demand ever more absolute convergence. Off: each call's own.
+  bool relative_to_step_start = false;
   bool bdf1_first_step = true;       ///< first step BDF1 (else BDF2 with Q^{−1} = Q^0 and x^{−1} = x^0)
   bool fail_on_unconverged = false;  ///< throw NumericalError for a step not converged at max_inner
   std::string label = "unsteady";    ///< log label
@@ -197,7 +203,8 @@ class DualTimeSolver {
   std::vector<Field> vw_n_, vw_nm1_;  // V^n W^n and V^{n−1} W^{n−1} per cell
   FlowField qp_, rp_, dq_;            // newton_krylov work: perturbed state, its R*, ADI output
   StateSource state_source_;
-  bool geometry_moved_ = false;  // the grid has moved at some step (metrics-derived data to refresh)
+  bool geometry_moved_ = false;         // the grid has moved at some step (metrics-derived data to refresh)
+  std::optional<Vec5> step_reference_;  // relative_to_step_start: first residual of the step
 };
 
 }  // namespace fsi::fluid

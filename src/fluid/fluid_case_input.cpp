@@ -419,6 +419,11 @@ void declare_inner_keys(CaseSchema& s) {
                  "L of the pseudo-time floor U_r >= L/(pi dt) in the pseudo-time term only (0: off)", "",
                  0.0))
       .non_negative();
+  s.add(bool_key("inner.relative_to_step_start",
+                 "coupled cases: the relative criterion of every sub-iteration against the first residual of "
+                 "the step (else each sub-iteration's own; measured: 11 % fewer GMRES products with Aitken, "
+                 "IQN-ILS diverging on the noisier loads — validation/heathcote/fsi_plunge.md)",
+                 false));
   s.add(bool_key("inner.bdf1_first_step", "first step by BDF1 (else BDF2 from rest)", true));
   s.add(bool_key("inner.fail_on_unconverged", "stop (exit 3) at a step not converged at max_iterations",
                  false));
@@ -434,6 +439,7 @@ DualTimeOptions read_dual_time_options(const CaseFile& c, double dt, const std::
   o.cfl_start = std::min(c.real("inner.cfl_start"), o.cfl);
   o.cfl_ramp = static_cast<int>(c.integer("inner.cfl_ramp"));
   o.bdf1_first_step = c.boolean("inner.bdf1_first_step");
+  o.relative_to_step_start = c.boolean("inner.relative_to_step_start");
   o.inner_solver =
       c.string("inner.solver") == "newton_krylov" ? InnerSolver::newton_krylov : InnerSolver::adi;
   o.krylov.restart = o.krylov.max_iterations = static_cast<int>(c.integer("inner.krylov_vectors"));

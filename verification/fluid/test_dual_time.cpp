@@ -424,6 +424,36 @@ TEST(DualTime, UnconvergedStepIsReportedNotSilentlyAccepted) {
   }
 }
 
+// relative_to_step_start: a redo of a step (a coupling sub-iteration) measures its drop
+// from the step's first residual. Redone on the same grid from its own converged
+// state, the step is then converged at once; measured from the redo's own (already
+// small) start it needs further inner iterations.
+TEST(DualTime, RelativeCriterionAgainstTheStepStartAcceptsAConvergedRedo) {
+  const FreeStream fs = free_stream(0.3, 100.0);
+  const NodeMap b = bubble_deformation(0.05);
+  const auto redo_iterations = [&](bool step_start) {
+    DualTimeOptions o;
+    o.dt = 0.05;
+    o.max_inner = 40;
+    o.relative_tolerance = 1e-3;
+    o.absolute_tolerance = 0.0;
+    o.rounding_floor = 0.0;
+    o.relative_to_step_start = step_start;
+    auto g = test::split_box(distorted_spec(4), 1);
+    FlowField q0(*g, fs.primitive);
+    q0.set_from_function(*g, [&](const Vec3& x) { return wavy_state(fs, x); });
+    FlowRun run = make_run(std::move(g), fs, &q0, o);
+    run.solver->set_trial_grid(b);
+    EXPECT_TRUE(run.solver->iterate().converged);
+    run.solver->set_trial_grid(b);  // the same grid again: the trial is already converged
+    const StepReport redo = run.solver->iterate();
+    EXPECT_TRUE(redo.converged);
+    return redo.inner_iterations;
+  };
+  EXPECT_EQ(redo_iterations(true), 0);
+  EXPECT_GT(redo_iterations(false), 0);
+}
+
 TEST(DualTime, BadInputIsNamed) {
   const FreeStream fs = free_stream(0.3, 100.0);
   const auto expect_input_error = [&](DualTimeOptions o, const std::string& key) {
