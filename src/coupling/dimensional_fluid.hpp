@@ -27,11 +27,11 @@ struct FluidUnits {
   double length = 1.0;   ///< metres per grid unit
   /// InputError naming the field unless all are finite and > 0.
   void validate() const;
-  double time() const { return length / speed; }                          ///< s per time unit
-  double pressure() const { return density * speed * speed; }             ///< Pa per unit
-  double force() const { return pressure() * length * length; }           ///< N per unit
-  double moment() const { return force() * length; }                      ///< N m per unit
-  double power() const { return force() * speed; }                        ///< W per unit
+  double time() const { return length / speed; }                 ///< s per time unit
+  double pressure() const { return density * speed * speed; }    ///< Pa per unit
+  double force() const { return pressure() * length * length; }  ///< N per unit
+  double moment() const { return force() * length; }             ///< N m per unit
+  double power() const { return force() * speed; }               ///< W per unit
 };
 
 class DimensionalFluid final : public CouplingParticipant {

@@ -36,11 +36,28 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 
-const std::vector<std::string> kHistoryColumns = {
-    "step",    "time",   "root_z", "tip_z",         "tip_z_relative",     "Fx",
-    "Fy",      "Fz",     "Mx",     "My",            "Mz",                 "power",
-    "C_T",     "C_L",    "C_P",    "subiterations", "interface_residual", "coupling_converged",
-    "fluid_inner", "fluid_converged", "shell_iterations", "rbf_centres"};
+const std::vector<std::string> kHistoryColumns = {"step",
+                                                  "time",
+                                                  "root_z",
+                                                  "tip_z",
+                                                  "tip_z_relative",
+                                                  "Fx",
+                                                  "Fy",
+                                                  "Fz",
+                                                  "Mx",
+                                                  "My",
+                                                  "Mz",
+                                                  "power",
+                                                  "C_T",
+                                                  "C_L",
+                                                  "C_P",
+                                                  "subiterations",
+                                                  "interface_residual",
+                                                  "coupling_converged",
+                                                  "fluid_inner",
+                                                  "fluid_converged",
+                                                  "shell_iterations",
+                                                  "rbf_centres"};
 
 }  // namespace
 
@@ -58,8 +75,8 @@ void declare_fsi_plunge_case(CaseSchema& s) {
   s.add(real_key("water.length_unit", "metres per fluid-grid length unit", "m", 1.0)).positive();
   // motion and time
   s.add(real_key("motion.amplitude", "plunge amplitude z0 of the root", "m", std::nullopt)).required();
-  s.add(real_key("motion.frequency", "plunge frequency f (or motion.kG / motion.kG_list)", "Hz",
-                 std::nullopt))
+  s.add(
+       real_key("motion.frequency", "plunge frequency f (or motion.kG / motion.kG_list)", "Hz", std::nullopt))
       .positive();
   s.add(real_key("motion.kG", "reduced frequency kG = pi f c / U", "", std::nullopt)).positive();
   s.add(real_array_key("motion.kG_list", "sweep: one coupled run per reduced frequency", "", std::nullopt));
@@ -145,8 +162,9 @@ Input read_input(const CaseFile& c, const structure::ShellModel& model) {
   in.where = c.file().string();
   for (const char* k : {"flow.reynolds", "flow.reference_length"})
     if (c.has(k))
-      c.fail(k, "is derived in fsi_plunge (Re = water.speed x motion.chord / water.kinematic_viscosity, "
-                "length motion.chord / water.length_unit); remove it");
+      c.fail(k,
+             "is derived in fsi_plunge (Re = water.speed x motion.chord / water.kinematic_viscosity, "
+             "length motion.chord / water.length_unit); remove it");
   in.units.density = c.real("water.density");
   in.units.speed = c.real("water.speed");
   in.units.length = c.real("water.length_unit");
@@ -162,7 +180,8 @@ Input read_input(const CaseFile& c, const structure::ShellModel& model) {
   if (!std::isfinite(in.z0) || in.z0 < 0.0) c.fail("motion.amplitude", "must be finite and >= 0");
   in.phase = c.real("motion.phase") * kPi / 180.0;
   const int given = int(c.has("motion.frequency")) + int(c.has("motion.kG")) + int(c.has("motion.kG_list"));
-  if (given != 1) c.fail("motion.frequency", "give exactly one of motion.frequency, motion.kG, motion.kG_list");
+  if (given != 1)
+    c.fail("motion.frequency", "give exactly one of motion.frequency, motion.kG, motion.kG_list");
   std::vector<double> kgs;
   if (c.has("motion.kG_list")) {
     kgs = c.reals("motion.kG_list");
@@ -178,9 +197,10 @@ Input read_input(const CaseFile& c, const structure::ShellModel& model) {
   const double periods = c.real("time.periods");
   const double n = periods * spp;
   if (std::abs(n - std::round(n)) > 1e-9 * n || std::round(n) < 1 || n > 1e8)
-    c.fail("time.periods", fmt::format("times time.steps_per_period = {} must be a whole number of steps in [1, "
-                                       "1e8] (got {})",
-                                       spp, n));
+    c.fail("time.periods",
+           fmt::format("times time.steps_per_period = {} must be a whole number of steps in [1, "
+                       "1e8] (got {})",
+                       spp, n));
   for (double kg : kgs) {
     Plan p;
     p.kg = kg;
@@ -204,7 +224,7 @@ Input read_input(const CaseFile& c, const structure::ShellModel& model) {
   }
   in.coupling.max_subiterations = static_cast<int>(c.integer("coupling.max_subiterations"));
   const std::string pred = c.string("coupling.predictor");
-  in.coupling.predictor = pred == "constant" ? Predictor::constant
+  in.coupling.predictor = pred == "constant"    ? Predictor::constant
                           : pred == "quadratic" ? Predictor::quadratic
                                                 : Predictor::linear;
   in.coupling.fail_on_unconverged = c.boolean("coupling.fail_on_unconverged");
@@ -249,8 +269,9 @@ double mean_of(const std::vector<double>& v) {
   return v.empty() ? 0.0 : s / static_cast<double>(v.size());
 }
 
-std::uint64_t fingerprint(const CaseFile& c, const Input& in, const Plan& p, const structure::ShellModel& model,
-                          const fluid::MultiblockGrid& grid, const fluid::DualTimeOptions& fo) {
+std::uint64_t fingerprint(const CaseFile& c, const Input& in, const Plan& p,
+                          const structure::ShellModel& model, const fluid::MultiblockGrid& grid,
+                          const fluid::DualTimeOptions& fo) {
   // Everything the coupled solution depends on; not the step count or output keys.
   io::Fingerprint h;
   h.text("fsi_plunge/1");
@@ -258,13 +279,35 @@ std::uint64_t fingerprint(const CaseFile& c, const Input& in, const Plan& p, con
   for (const auto& t : model.mesh().triangles) h.bytes(t.data(), 3 * sizeof(int));
   for (int i = 0; i < model.num_nodes(); ++i)
     for (int d = 0; d < 6; ++d) h.integer(model.equation(i, d));
-  for (const char* k : {"material.E", "material.nu", "material.thickness", "material.density", "shell.alpha",
-                        "shell.rayleigh_mass", "shell.rayleigh_stiffness", "shell.tolerance", "water.density",
-                        "water.kinematic_viscosity", "water.speed", "water.length_unit", "flow.mach",
-                        "flow.prandtl", "flow.gamma", "flow.alpha", "flow.beta", "numerics.preconditioning_floor",
-                        "numerics.kappa", "numerics.limiter_k", "numerics.entropy_fix", "motion.amplitude",
-                        "motion.phase", "motion.chord", "coupling.omega", "coupling.relative_tolerance",
-                        "coupling.absolute_tolerance", "coupling.filter", "deformation.radius",
+  for (const char* k : {"material.E",
+                        "material.nu",
+                        "material.thickness",
+                        "material.density",
+                        "shell.alpha",
+                        "shell.rayleigh_mass",
+                        "shell.rayleigh_stiffness",
+                        "shell.tolerance",
+                        "water.density",
+                        "water.kinematic_viscosity",
+                        "water.speed",
+                        "water.length_unit",
+                        "flow.mach",
+                        "flow.prandtl",
+                        "flow.gamma",
+                        "flow.alpha",
+                        "flow.beta",
+                        "numerics.preconditioning_floor",
+                        "numerics.kappa",
+                        "numerics.limiter_k",
+                        "numerics.entropy_fix",
+                        "motion.amplitude",
+                        "motion.phase",
+                        "motion.chord",
+                        "coupling.omega",
+                        "coupling.relative_tolerance",
+                        "coupling.absolute_tolerance",
+                        "coupling.filter",
+                        "deformation.radius",
                         "deformation.relative_tolerance"})
     h.real(c.real(k));
   for (const char* k : {"inertia.mass", "inertia.model", "numerics.limiter", "coupling.accelerator",
@@ -284,11 +327,12 @@ std::uint64_t fingerprint(const CaseFile& c, const Input& in, const Plan& p, con
   h.real(in.hht.absolute_tolerance);
   h.real(p.f);
   h.real(p.dt);
-  for (double x : {fo.dt, fo.relative_tolerance, fo.absolute_tolerance, fo.cfl, fo.cfl_start, fo.krylov.tolerance,
-                   fo.rounding_floor, fo.pseudo_time_length})
+  for (double x : {fo.dt, fo.relative_tolerance, fo.absolute_tolerance, fo.cfl, fo.cfl_start,
+                   fo.krylov.tolerance, fo.rounding_floor, fo.pseudo_time_length})
     h.real(x);
-  for (int x : {fo.max_inner, fo.cfl_ramp, static_cast<int>(fo.bdf1_first_step), static_cast<int>(fo.inner_solver),
-                fo.krylov.restart})
+  for (int x :
+       {fo.max_inner, fo.cfl_ramp, static_cast<int>(fo.bdf1_first_step), static_cast<int>(fo.inner_solver),
+        fo.krylov.restart, static_cast<int>(fo.relative_to_step_start)})
     h.integer(x);
   for (const auto& blk : grid.blocks()) {
     h.integer(blk.ni());
@@ -403,10 +447,11 @@ PlungeRunSummary run_one(const CaseFile& c, const Input& in, const Plan& p, cons
     output_steps = std::move(resume->output_steps);
     log::info("{}: restarting at step {} (t = {:.6g} s)", tag, stepper.step(), stepper.step() * p.dt);
   }
-  log::info("{}: kG = {}, f = {:.4g} Hz, dt = {:.4g} s ({} steps/period, {} steps); fluid {} cells, M = {}, "
-            "Re = {:.4g}; shell {} nodes; accelerator {}",
-            tag, p.kg, p.f, p.dt, p.steps_per_period, p.steps, grid.cell_count(), in.conditions.mach,
-            in.conditions.reynolds, model.num_nodes(), c.string("coupling.accelerator"));
+  log::info(
+      "{}: kG = {}, f = {:.4g} Hz, dt = {:.4g} s ({} steps/period, {} steps); fluid {} cells, M = {}, "
+      "Re = {:.4g}; shell {} nodes; accelerator {}",
+      tag, p.kg, p.f, p.dt, p.steps_per_period, p.steps, grid.cell_count(), in.conditions.mach,
+      in.conditions.reynolds, model.num_nodes(), c.string("coupling.accelerator"));
   std::vector<double> extra_steps;  // outputs of this run that the checkpoint does not list
   const auto write_state = [&](long step, bool regular) {
     const std::string flow_file = fmt::format("{}_flow_{:06d}.vtm", tag, step);
@@ -419,8 +464,9 @@ PlungeRunSummary run_one(const CaseFile& c, const Input& in, const Plan& p, cons
         structure_side.to_body(ShellParticipant::pack(u, shell.rotations()), rigid_si(structure_side.time()));
     std::vector<Vec3> elastic(x.size());
     for (std::size_t a = 0; a < x.size(); ++a) elastic[a] = body.segment<3>(6 * static_cast<Eigen::Index>(a));
-    io::write_vtu(out.file(fmt::format("{}_shell_{:06d}.vtu", tag, step)), x, model.mesh().triangles,
-                  {io::VtkArray::vector("displacement", u), io::VtkArray::vector("elastic_displacement", elastic)});
+    io::write_vtu(
+        out.file(fmt::format("{}_shell_{:06d}.vtu", tag, step)), x, model.mesh().triangles,
+        {io::VtkArray::vector("displacement", u), io::VtkArray::vector("elastic_displacement", elastic)});
     (regular ? output_steps : extra_steps).push_back(static_cast<double>(step));
   };
   const long ck_every = c.integer("output.checkpoint_every");
@@ -456,9 +502,24 @@ PlungeRunSummary run_one(const CaseFile& c, const Input& in, const Plan& p, cons
     const fluid::LoadTotals& tot = fluid_nd->last_totals();
     const fluid::LoadCoefficients k = fluid::coefficients(tot, ref);
     const Vec3 f_si = in.units.force() * tot.force, m_si = in.units.moment() * tot.moment;
-    rows.push_back({static_cast<double>(n), t, root_z, tip_z, tip_z - root_z, f_si.x(), f_si.y(), f_si.z(),
-                    m_si.x(), m_si.y(), m_si.z(), in.units.power() * tot.power, k.thrust, k.lift, k.power,
-                    static_cast<double>(rep.subiterations), rep.residual_norm, rep.converged ? 1.0 : 0.0,
+    rows.push_back({static_cast<double>(n),
+                    t,
+                    root_z,
+                    tip_z,
+                    tip_z - root_z,
+                    f_si.x(),
+                    f_si.y(),
+                    f_si.z(),
+                    m_si.x(),
+                    m_si.y(),
+                    m_si.z(),
+                    in.units.power() * tot.power,
+                    k.thrust,
+                    k.lift,
+                    k.power,
+                    static_cast<double>(rep.subiterations),
+                    rep.residual_norm,
+                    rep.converged ? 1.0 : 0.0,
                     static_cast<double>(fluid_nd->last_report().inner_iterations),
                     fluid_nd->last_report().converged ? 1.0 : 0.0,
                     static_cast<double>(shell_side.last_report().iterations),
@@ -525,10 +586,11 @@ PlungeRunSummary run_one(const CaseFile& c, const Input& in, const Plan& p, cons
   if (sum.unconverged_steps > 0)
     log::warn("{}: {} of {} steps missed the coupling tolerance in {} sub-iterations", tag,
               sum.unconverged_steps, p.steps, in.coupling.max_subiterations);
-  log::info("{}: mean C_T {:.4f}, C_P {:.4f}, eta {:.3f}; tip amplitude ratio {:.4f}, phase lag {:.2f} deg; "
-            "{:.2f} sub-iterations per step",
-            tag, sum.mean_thrust, sum.mean_power, sum.efficiency, sum.tip_amplitude_ratio, sum.tip_phase_lag_deg,
-            sum.mean_subiterations);
+  log::info(
+      "{}: mean C_T {:.4f}, C_P {:.4f}, eta {:.3f}; tip amplitude ratio {:.4f}, phase lag {:.2f} deg; "
+      "{:.2f} sub-iterations per step",
+      tag, sum.mean_thrust, sum.mean_power, sum.efficiency, sum.tip_amplitude_ratio, sum.tip_phase_lag_deg,
+      sum.mean_subiterations);
   return sum;
 }
 

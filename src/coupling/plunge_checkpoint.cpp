@@ -18,7 +18,8 @@ std::span<const double> span_of(const VecX& v) {
 
 }  // namespace
 
-void write_plunge_checkpoint(const std::filesystem::path& file, std::uint64_t fp, const PlungeCheckpoint& ck) {
+void write_plunge_checkpoint(const std::filesystem::path& file, std::uint64_t fp,
+                             const PlungeCheckpoint& ck) {
   std::filesystem::create_directories(file.parent_path());
   io::CheckpointWriter w(kCaseType, fp);
   w.put_real("shell.time", ck.shell_time);

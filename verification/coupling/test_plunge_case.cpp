@@ -11,9 +11,9 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <numbers>
 #include <fstream>
 #include <iterator>
+#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -89,7 +89,8 @@ checkpoint_every = 1
                      E, periods, extra);
 }
 
-std::vector<coupling::PlungeRunSummary> run(const std::string& text, const fs::path& dir, bool restart = false) {
+std::vector<coupling::PlungeRunSummary> run(const std::string& text, const fs::path& dir,
+                                            bool restart = false) {
   static const CaseSchema s = schema();
   const CaseFile c = CaseFile::parse(text, "wing.toml", s);
   io::OutputDir out(dir);
@@ -149,9 +150,10 @@ TEST(PlungeCase, ConvergesWithWaterUnitsAndRestartsBitForBit) {
     EXPECT_NEAR(r[col("C_T")], -r[col("Fx")] / q_a, 1e-12 * std::abs(r[col("Fz")] / q_a));
     EXPECT_NEAR(r[col("C_L")], r[col("Fz")] / q_a, 1e-12 * std::abs(r[col("Fz")] / q_a));
     // The root moves as prescribed: z0 cos(2π f t).
-    EXPECT_NEAR(r[col("root_z")], 0.0175 * std::cos(2.0 * std::numbers::pi * 1.82 * 0.3 / (std::numbers::pi * 0.1) *
-                                                     r[col("time")]),
-                1e-15);
+    EXPECT_NEAR(
+        r[col("root_z")],
+        0.0175 * std::cos(2.0 * std::numbers::pi * 1.82 * 0.3 / (std::numbers::pi * 0.1) * r[col("time")]),
+        1e-15);
   }
   // Restart: 2 steps, then --restart to 3: the same bytes.
   run(case_text(2.0 / 16.0), part);
