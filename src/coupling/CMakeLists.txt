@@ -15,7 +15,9 @@ add_library(fsi_coupling STATIC
   fluid_participant.cpp
   body_frame.cpp
   dimensional_fluid.cpp
+  timed_participant.cpp
   # the fsi_plunge case
+  plunge_case_input.cpp
   plunge_checkpoint.cpp
   plunge_case.cpp
 )

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <map>
 #include <unordered_map>
 
@@ -80,7 +81,14 @@ VecX FluidParticipant::solve(const VecX& x) {
     theta[static_cast<std::size_t>(a)] = x.segment<3>(6 * a + 3);
   }
   // Plate → wing surface → volume grid at t_{n+1}.
+  auto clock = std::chrono::steady_clock::now();
+  const auto lap = [&clock](double& part) {
+    const auto now = std::chrono::steady_clock::now();
+    part += std::chrono::duration<double>(now - clock).count();
+    clock = now;
+  };
   const std::vector<Vec3> ds = map_->surface_displacements(u, theta);
+  lap(timings_.mapping);
   const RigidMotion rigid = options_.rigid ? options_.rigid(solver_.trial_time()) : RigidMotion{};
   const std::vector<Vec3> volume = deformation_->deform(ds, rigid);
   const fluid::MultiblockGrid& grid = solver_.grid();
@@ -93,7 +101,9 @@ VecX FluidParticipant::solve(const VecX& x) {
                                               volume.begin() + static_cast<std::ptrdiff_t>(last));
   }
   solver_.set_trial_grid(nodes);  // throws NumericalError for an inverted cell
+  lap(timings_.deformation);
   report_ = solver_.iterate();
+  lap(timings_.flow);
   // Wall loads of the converged trial on the moved faces.
   work_ = solver_.trial();
   solver_.unsteady_residual(work_, r_);
@@ -109,12 +119,14 @@ VecX FluidParticipant::solve(const VecX& x) {
     for (int c : face_corners_[f]) f_nodes[static_cast<std::size_t>(c)] += 0.25 * body;
   }
   totals_ = loads_.totals(options_.moment_point, loads_.face_velocities(solver_.motion()));
+  lap(timings_.loads);
   const PlateLoads pl = map_->plate_loads(f_nodes, theta);
   VecX out(6 * np);
   for (int a = 0; a < np; ++a) {
     out.segment<3>(6 * a) = pl.force[static_cast<std::size_t>(a)];
     out.segment<3>(6 * a + 3) = pl.moment[static_cast<std::size_t>(a)];
   }
+  lap(timings_.mapping);
   return out;
 }
 

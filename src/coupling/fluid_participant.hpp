@@ -36,6 +36,14 @@
 
 namespace fsi::coupling {
 
+/// Wall seconds of the parts of solve() (accumulated until reset).
+struct FluidTimings {
+  double mapping = 0.0;      ///< plate → surface displacements, surface loads → plate loads
+  double deformation = 0.0;  ///< RBF volume deformation and the new grid's metrics
+  double flow = 0.0;         ///< the dual-time step (inner iterations)
+  double loads = 0.0;        ///< wall fluxes of the converged trial and the totals
+};
+
 struct FluidParticipantOptions {
   std::vector<std::string> wall_patches;  ///< the wing's wall patches (empty: every wall)
   MeshDeformationOptions deformation;
@@ -72,6 +80,8 @@ class FluidParticipant final : public CouplingParticipant {
   MeshDeformation& deformation() { return *deformation_; }
   const fluid::StepReport& last_report() const { return report_; }
   const DeformationReport& last_deformation() const { return deformation_->last_report(); }
+  const FluidTimings& timings() const { return timings_; }
+  void reset_timings() { timings_ = FluidTimings{}; }
 
  private:
   struct NodeRef {
@@ -92,6 +102,7 @@ class FluidParticipant final : public CouplingParticipant {
   fluid::FlowField work_, r_;
   Vec3 total_force_ = Vec3::Zero();
   fluid::LoadTotals totals_;
+  FluidTimings timings_;
   fluid::StepReport report_;
 };
 

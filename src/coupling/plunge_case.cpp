@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -16,8 +17,10 @@
 #include "coupling/dimensional_fluid.hpp"
 #include "coupling/fluid_participant.hpp"
 #include "coupling/iqn_ils.hpp"
+#include "coupling/plunge_case_input.hpp"
 #include "coupling/plunge_checkpoint.hpp"
 #include "coupling/shell_participant.hpp"
+#include "coupling/timed_participant.hpp"
 #include "fluid/dual_time.hpp"
 #include "fluid/fluid_case.hpp"
 #include "fluid/fluid_case_input.hpp"
@@ -132,130 +135,6 @@ void declare_fsi_plunge_case(CaseSchema& s) {
 
 namespace {
 
-struct Plan {
-  double kg = 0.0, f = 0.0, dt = 0.0;
-  long steps = 0;
-  int steps_per_period = 0;
-};
-
-struct Input {
-  std::string name, where;
-  std::vector<Plan> plans;
-  FluidUnits units;
-  fluid::FlowConditions conditions;
-  fluid::SpatialOptions spatial;
-  double z0 = 0.0, phase = 0.0, chord = 0.0;
-  structure::HhtOptions hht;
-  structure::ShellDynamicsOptions dynamics;
-  ConvergenceMeasure measure;
-  CoupledStepOptions coupling;
-  std::vector<std::string> patches;
-  MeshDeformationOptions deformation;
-  InterfaceMapOptions map;
-  double fit_periods = 1.0;
-  long vtk_every = 0;
-};
-
-Input read_input(const CaseFile& c, const structure::ShellModel& model) {
-  Input in;
-  in.name = c.string("case.name");
-  in.where = c.file().string();
-  for (const char* k : {"flow.reynolds", "flow.reference_length"})
-    if (c.has(k))
-      c.fail(k,
-             "is derived in fsi_plunge (Re = water.speed x motion.chord / water.kinematic_viscosity, "
-             "length motion.chord / water.length_unit); remove it");
-  in.units.density = c.real("water.density");
-  in.units.speed = c.real("water.speed");
-  in.units.length = c.real("water.length_unit");
-  in.chord = c.real("motion.chord");
-  in.conditions = fluid::read_flow_conditions(c);
-  in.conditions.reference_length = in.chord / in.units.length;
-  in.conditions.reynolds = c.boolean("flow.inviscid")
-                               ? std::numeric_limits<double>::infinity()
-                               : in.units.speed * in.chord / c.real("water.kinematic_viscosity");
-  (void)fluid::make_free_stream(in.conditions);  // validates
-  in.spatial = fluid::read_spatial_options(c);
-  in.z0 = c.real("motion.amplitude");
-  if (!std::isfinite(in.z0) || in.z0 < 0.0) c.fail("motion.amplitude", "must be finite and >= 0");
-  in.phase = c.real("motion.phase") * kPi / 180.0;
-  const int given = int(c.has("motion.frequency")) + int(c.has("motion.kG")) + int(c.has("motion.kG_list"));
-  if (given != 1)
-    c.fail("motion.frequency", "give exactly one of motion.frequency, motion.kG, motion.kG_list");
-  std::vector<double> kgs;
-  if (c.has("motion.kG_list")) {
-    kgs = c.reals("motion.kG_list");
-    if (kgs.empty()) c.fail("motion.kG_list", "is empty");
-    for (double k : kgs)
-      if (!(k > 0.0) || !std::isfinite(k)) c.fail("motion.kG_list", "every kG must be finite and > 0");
-  } else if (c.has("motion.kG")) {
-    kgs = {c.real("motion.kG")};
-  } else {
-    kgs = {kPi * c.real("motion.frequency") * in.chord / in.units.speed};
-  }
-  const int spp = static_cast<int>(c.integer("time.steps_per_period"));
-  const double periods = c.real("time.periods");
-  const double n = periods * spp;
-  if (std::abs(n - std::round(n)) > 1e-9 * n || std::round(n) < 1 || n > 1e8)
-    c.fail("time.periods",
-           fmt::format("times time.steps_per_period = {} must be a whole number of steps in [1, "
-                       "1e8] (got {})",
-                       spp, n));
-  for (double kg : kgs) {
-    Plan p;
-    p.kg = kg;
-    p.f = kg * in.units.speed / (kPi * in.chord);
-    p.steps_per_period = spp;
-    p.dt = 1.0 / (p.f * spp);
-    p.steps = std::lround(n);
-    in.plans.push_back(p);
-  }
-  in.fit_periods = c.real("response.periods");
-  if (in.fit_periods > periods) c.fail("response.periods", fmt::format("exceeds time.periods = {}", periods));
-  in.hht = structure::read_hht_options(c, "shell", model);
-  in.dynamics.inertia = structure::read_inertia_options(c);
-  in.dynamics.frame = structure::MotionFrame::moving;
-  in.measure.relative = c.real("coupling.relative_tolerance");
-  in.measure.absolute = c.real("coupling.absolute_tolerance");
-  try {
-    in.measure.validate();
-  } catch (const InputError& e) {
-    c.fail("coupling.relative_tolerance", e.what());
-  }
-  in.coupling.max_subiterations = static_cast<int>(c.integer("coupling.max_subiterations"));
-  const std::string pred = c.string("coupling.predictor");
-  in.coupling.predictor = pred == "constant"    ? Predictor::constant
-                          : pred == "quadratic" ? Predictor::quadratic
-                                                : Predictor::linear;
-  in.coupling.fail_on_unconverged = c.boolean("coupling.fail_on_unconverged");
-  in.patches = c.strings("loads.patches");
-  if (in.patches.empty()) in.patches = fluid::wing_surface_patches();
-  in.deformation.kernel = parse_rbf_kernel(c.string("deformation.kernel"));
-  in.deformation.radius = c.real("deformation.radius");
-  in.deformation.relative_tolerance = c.real("deformation.relative_tolerance");
-  in.deformation.max_centres = static_cast<int>(c.integer("deformation.max_centres"));
-  in.map.foot = c.string("interface.foot") == "rbf" ? FootInterpolation::rbf : FootInterpolation::barycentric;
-  in.vtk_every = c.integer("output.vtk_every");
-  return in;
-}
-
-std::unique_ptr<Accelerator> make_case_accelerator(const CaseFile& c, const ConvergenceMeasure& m) {
-  const std::string name = c.string("coupling.accelerator");
-  const double omega = c.real("coupling.omega");
-  if (!(omega > 0.0)) c.fail("coupling.omega", "must be > 0");
-  if (name != "iqn_ils") return make_accelerator(name, omega, m);
-  IqnIlsOptions o;
-  o.initial_omega = omega;
-  o.reused_steps = static_cast<int>(c.integer("coupling.reused_steps"));
-  o.filter = c.real("coupling.filter");
-  try {
-    o.validate();
-  } catch (const InputError& e) {
-    c.fail("coupling.reused_steps", e.what());
-  }
-  return std::make_unique<IqnIls>(o, m);
-}
-
 double plate_area(const structure::ShellModel& model) {
   double a = 0.0;
   const auto& x = model.mesh().nodes;
@@ -269,84 +148,10 @@ double mean_of(const std::vector<double>& v) {
   return v.empty() ? 0.0 : s / static_cast<double>(v.size());
 }
 
-std::uint64_t fingerprint(const CaseFile& c, const Input& in, const Plan& p,
-                          const structure::ShellModel& model, const fluid::MultiblockGrid& grid,
-                          const fluid::DualTimeOptions& fo) {
-  // Everything the coupled solution depends on; not the step count or output keys.
-  io::Fingerprint h;
-  h.text("fsi_plunge/1");
-  for (const auto& x : model.mesh().nodes) h.bytes(x.data(), 3 * sizeof(double));
-  for (const auto& t : model.mesh().triangles) h.bytes(t.data(), 3 * sizeof(int));
-  for (int i = 0; i < model.num_nodes(); ++i)
-    for (int d = 0; d < 6; ++d) h.integer(model.equation(i, d));
-  for (const char* k : {"material.E",
-                        "material.nu",
-                        "material.thickness",
-                        "material.density",
-                        "shell.alpha",
-                        "shell.rayleigh_mass",
-                        "shell.rayleigh_stiffness",
-                        "shell.tolerance",
-                        "water.density",
-                        "water.kinematic_viscosity",
-                        "water.speed",
-                        "water.length_unit",
-                        "flow.mach",
-                        "flow.prandtl",
-                        "flow.gamma",
-                        "flow.alpha",
-                        "flow.beta",
-                        "numerics.preconditioning_floor",
-                        "numerics.kappa",
-                        "numerics.limiter_k",
-                        "numerics.entropy_fix",
-                        "motion.amplitude",
-                        "motion.phase",
-                        "motion.chord",
-                        "coupling.omega",
-                        "coupling.relative_tolerance",
-                        "coupling.absolute_tolerance",
-                        "coupling.filter",
-                        "deformation.radius",
-                        "deformation.relative_tolerance"})
-    h.real(c.real(k));
-  for (const char* k : {"inertia.mass", "inertia.model", "numerics.limiter", "coupling.accelerator",
-                        "coupling.predictor", "deformation.kernel", "interface.foot"})
-    h.text(c.string(k));
-  for (const char* k : {"flow.inviscid", "numerics.preconditioning"}) h.integer(c.boolean(k) ? 1 : 0);
-  for (const char* k : {"shell.max_iterations", "coupling.max_subiterations", "coupling.reused_steps",
-                        "deformation.max_centres"})
-    h.integer(c.integer(k));
-  for (const auto& b : c.tables("fluid_bc")) {
-    h.text(b.string("name"));
-    h.integer(b.boolean("isothermal") ? 1 : 0);
-    h.real(b.real("temperature"));
-    h.real(b.real("pressure"));
-  }
-  for (const auto& name : in.patches) h.text(name);
-  h.real(in.hht.absolute_tolerance);
-  h.real(p.f);
-  h.real(p.dt);
-  for (double x : {fo.dt, fo.relative_tolerance, fo.absolute_tolerance, fo.cfl, fo.cfl_start,
-                   fo.krylov.tolerance, fo.rounding_floor, fo.pseudo_time_length})
-    h.real(x);
-  for (int x :
-       {fo.max_inner, fo.cfl_ramp, static_cast<int>(fo.bdf1_first_step), static_cast<int>(fo.inner_solver),
-        fo.krylov.restart, static_cast<int>(fo.relative_to_step_start)})
-    h.integer(x);
-  for (const auto& blk : grid.blocks()) {
-    h.integer(blk.ni());
-    h.integer(blk.nj());
-    h.integer(blk.nk());
-    const auto x = blk.real_nodes();
-    h.bytes(x.data(), x.size() * sizeof(Vec3));
-  }
-  return h.value();
-}
-
 // One coupled run at one frequency (restart: continue from OUTDIR/<tag>.checkpoint).
-PlungeRunSummary run_one(const CaseFile& c, const Input& in, const Plan& p, const std::string& tag,
-                         structure::ShellModel& model, io::OutputDir& out, bool restart) {
+PlungeRunSummary run_one(const CaseFile& c, const PlungeInput& in, const PlungePlan& p,
+                         const std::string& tag, structure::ShellModel& model, io::OutputDir& out,
+                         bool restart) {
   PlungeRunSummary sum;
   sum.kg = p.kg;
   sum.frequency_hz = p.f;
@@ -373,7 +178,7 @@ PlungeRunSummary run_one(const CaseFile& c, const Input& in, const Plan& p, cons
   fluid::apply_bc_tables(c, grid, fs, bcs, "fluid_bc");
   const double time_unit = in.units.time();
   const fluid::DualTimeOptions fo = fluid::read_dual_time_options(c, p.dt / time_unit, tag);
-  const std::uint64_t fp = fingerprint(c, in, p, model, grid, fo);
+  const std::uint64_t fp = plunge_fingerprint(c, in, p, model, grid, fo);
   const auto ck_file = out.dir() / (tag + ".checkpoint");
   structure::ShellTimeStepper shell(model, plunge, in.dynamics, in.hht);
   std::optional<PlungeCheckpoint> resume;
@@ -436,8 +241,9 @@ PlungeRunSummary run_one(const CaseFile& c, const Input& in, const Plan& p, cons
   }
   ShellParticipant shell_side(shell, p.dt);
   BodyFrameStructure structure_side(shell_side, model.mesh().nodes, rigid_si, body_time, p.dt);
-  std::unique_ptr<Accelerator> acc = make_case_accelerator(c, in.measure);
-  CoupledStepper stepper(fluid_side, structure_side, *acc, in.coupling, VecX::Zero(6 * model.num_nodes()));
+  std::unique_ptr<Accelerator> acc = make_plunge_accelerator(c, in.measure);
+  TimedParticipant timed_structure(structure_side);
+  CoupledStepper stepper(fluid_side, timed_structure, *acc, in.coupling, VecX::Zero(6 * model.num_nodes()));
   io::CheckpointRows rows;
   std::vector<double> output_steps;
   if (resume) {
@@ -491,8 +297,19 @@ PlungeRunSummary run_one(const CaseFile& c, const Input& in, const Plan& p, cons
   const long last_period = p.steps - p.steps_per_period;
   Progress progress(tag, p.steps - stepper.step());
   const long first = stepper.step();
+  // Wall time per step and its split (this run's steps only: not part of the checkpoint).
+  io::CheckpointRows timing;
   for (long n = first + 1; n <= p.steps; ++n) {
+    fluid_nd->reset_timings();
+    timed_structure.reset();
+    const auto step_start = std::chrono::steady_clock::now();
     const CoupledStepReport rep = stepper.advance();
+    {
+      const FluidTimings& ft = fluid_nd->timings();
+      const double wall = seconds_since(step_start), shell_s = timed_structure.seconds();
+      timing.push_back({static_cast<double>(n), wall, ft.flow, ft.deformation, ft.loads, ft.mapping, shell_s,
+                        wall - ft.flow - ft.deformation - ft.loads - ft.mapping - shell_s});
+    }
     const double t = static_cast<double>(n) * p.dt;
     const auto u = shell.displacements();
     double tip_z = 0.0;
@@ -553,6 +370,24 @@ PlungeRunSummary run_one(const CaseFile& c, const Input& in, const Plan& p, cons
     io::CsvWriter csv(out.file(tag + "_history.csv"), kHistoryColumns);
     for (const auto& row : rows) csv.row(row);
   }
+  {
+    io::CsvWriter csv(out.file(tag + "_timing.csv"),
+                      {"step", "wall_s", "fluid_flow_s", "fluid_deformation_s", "fluid_loads_s", "mapping_s",
+                       "shell_s", "coupling_other_s"});
+    std::vector<double> total(8, 0.0);
+    for (const auto& row : timing) {
+      csv.row(row);
+      for (std::size_t k = 1; k < row.size(); ++k) total[k] += row[k];
+    }
+    if (!timing.empty())
+      log::info(
+          "{}: {} steps in {:.1f} s wall ({:.2f} s per step): fluid flow {:.1f} %, deformation {:.1f} %, "
+          "loads "
+          "{:.1f} %, mapping {:.1f} %, shell {:.1f} %, coupling and output {:.1f} %",
+          tag, timing.size(), total[1], total[1] / static_cast<double>(timing.size()),
+          100 * total[2] / total[1], 100 * total[3] / total[1], 100 * total[4] / total[1],
+          100 * total[5] / total[1], 100 * total[6] / total[1], 100 * total[7] / total[1]);
+  }
   std::vector<io::PvdWriter::Entry> flow, shell_entries;
   for (double s : series) {
     flow.push_back({s * p.dt, fmt::format("{}_flow_{:06d}.vtm", tag, static_cast<long>(s)), 0});
@@ -598,7 +433,7 @@ PlungeRunSummary run_one(const CaseFile& c, const Input& in, const Plan& p, cons
 
 std::vector<PlungeRunSummary> run_fsi_plunge_case(const CaseFile& c, io::OutputDir& out, bool restart) {
   structure::ShellModel model = structure::build_shell_model(c, true);
-  const Input in = read_input(c, model);
+  const PlungeInput in = read_plunge_input(c, model);
   const bool sweep = in.plans.size() > 1;
   if (restart && sweep) c.fail("motion.kG_list", "--restart is not supported for a kG sweep");
   std::vector<PlungeRunSummary> all;

@@ -41,7 +41,10 @@
 // sub-iterations and interface residual, fluid inner iterations, shell Newton
 // iterations, RBF centres), <tag>_flow.pvd (flow .vtm series with vorticity and C_p)
 // and <tag>_shell.pvd (deformed mid-plate); the flow at t/T = 0, ¼, ½, ¾ of the last
-// period; <name>_summary.csv with one row per kG: mean C_T, C_P and η over the fitted
+// period; <tag>_timing.csv (this run's steps: wall seconds per step split into the
+// fluid's inner iterations, grid deformation, wall loads, plate-surface mapping, the
+// shell, and the rest: coupling and output); <name>_summary.csv with one row per kG:
+// mean C_T, C_P and η over the fitted
 // periods, tip amplitude ratio a_tip/z0 and phase lag (harmonic_fit.hpp), mean
 // sub-iterations.
 //

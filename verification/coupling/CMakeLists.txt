@@ -12,3 +12,4 @@ fsi_add_test(test_coupled_plate_box SOURCES test_coupled_plate_box.cpp LABELS ve
 fsi_add_test(test_body_frame SOURCES test_body_frame.cpp LABELS verification TIMEOUT 60 LIBS fsi_coupling)
 fsi_add_test(test_dimensional_fluid SOURCES test_dimensional_fluid.cpp LABELS unit TIMEOUT 60 LIBS fsi_coupling)
 fsi_add_test(test_plunge_case SOURCES test_plunge_case.cpp LABELS verification TIMEOUT 600 LIBS fsi_coupling)
+fsi_add_test(test_timed_participant SOURCES test_timed_participant.cpp LABELS unit TIMEOUT 60 LIBS fsi_coupling)

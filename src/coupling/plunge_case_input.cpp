@@ -1,0 +1,197 @@
+#include "coupling/plunge_case_input.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/error.hpp"
+#include "coupling/iqn_ils.hpp"
+#include "fluid/fluid_case_input.hpp"
+#include "fluid/wing_grid.hpp"
+#include "io/checkpoint.hpp"
+#include "structure/shell_case_input.hpp"
+
+namespace fsi::coupling {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+}  // namespace
+
+PlungeInput read_plunge_input(const CaseFile& c, const structure::ShellModel& model) {
+  PlungeInput in;
+  in.name = c.string("case.name");
+  in.where = c.file().string();
+  for (const char* k : {"flow.reynolds", "flow.reference_length"})
+    if (c.has(k))
+      c.fail(k,
+             "is derived in fsi_plunge (Re = water.speed x motion.chord / water.kinematic_viscosity, "
+             "length motion.chord / water.length_unit); remove it");
+  in.units.density = c.real("water.density");
+  in.units.speed = c.real("water.speed");
+  in.units.length = c.real("water.length_unit");
+  in.chord = c.real("motion.chord");
+  in.conditions = fluid::read_flow_conditions(c);
+  in.conditions.reference_length = in.chord / in.units.length;
+  in.conditions.reynolds = c.boolean("flow.inviscid")
+                               ? std::numeric_limits<double>::infinity()
+                               : in.units.speed * in.chord / c.real("water.kinematic_viscosity");
+  (void)fluid::make_free_stream(in.conditions);  // validates
+  in.spatial = fluid::read_spatial_options(c);
+  in.z0 = c.real("motion.amplitude");
+  if (!std::isfinite(in.z0) || in.z0 < 0.0) c.fail("motion.amplitude", "must be finite and >= 0");
+  in.phase = c.real("motion.phase") * kPi / 180.0;
+  const int given = int(c.has("motion.frequency")) + int(c.has("motion.kG")) + int(c.has("motion.kG_list"));
+  if (given != 1)
+    c.fail("motion.frequency", "give exactly one of motion.frequency, motion.kG, motion.kG_list");
+  std::vector<double> kgs;
+  if (c.has("motion.kG_list")) {
+    kgs = c.reals("motion.kG_list");
+    if (kgs.empty()) c.fail("motion.kG_list", "is empty");
+    for (double k : kgs)
+      if (!(k > 0.0) || !std::isfinite(k)) c.fail("motion.kG_list", "every kG must be finite and > 0");
+  } else if (c.has("motion.kG")) {
+    kgs = {c.real("motion.kG")};
+  } else {
+    kgs = {kPi * c.real("motion.frequency") * in.chord / in.units.speed};
+  }
+  const int spp = static_cast<int>(c.integer("time.steps_per_period"));
+  const double periods = c.real("time.periods");
+  const double n = periods * spp;
+  if (std::abs(n - std::round(n)) > 1e-9 * n || std::round(n) < 1 || n > 1e8)
+    c.fail("time.periods",
+           fmt::format("times time.steps_per_period = {} must be a whole number of steps in [1, "
+                       "1e8] (got {})",
+                       spp, n));
+  for (double kg : kgs) {
+    PlungePlan p;
+    p.kg = kg;
+    p.f = kg * in.units.speed / (kPi * in.chord);
+    p.steps_per_period = spp;
+    p.dt = 1.0 / (p.f * spp);
+    p.steps = std::lround(n);
+    in.plans.push_back(p);
+  }
+  in.fit_periods = c.real("response.periods");
+  if (in.fit_periods > periods) c.fail("response.periods", fmt::format("exceeds time.periods = {}", periods));
+  in.hht = structure::read_hht_options(c, "shell", model);
+  in.dynamics.inertia = structure::read_inertia_options(c);
+  in.dynamics.frame = structure::MotionFrame::moving;
+  in.measure.relative = c.real("coupling.relative_tolerance");
+  in.measure.absolute = c.real("coupling.absolute_tolerance");
+  try {
+    in.measure.validate();
+  } catch (const InputError& e) {
+    c.fail("coupling.relative_tolerance", e.what());
+  }
+  in.coupling.max_subiterations = static_cast<int>(c.integer("coupling.max_subiterations"));
+  const std::string pred = c.string("coupling.predictor");
+  in.coupling.predictor = pred == "constant"    ? Predictor::constant
+                          : pred == "quadratic" ? Predictor::quadratic
+                                                : Predictor::linear;
+  in.coupling.fail_on_unconverged = c.boolean("coupling.fail_on_unconverged");
+  in.patches = c.strings("loads.patches");
+  if (in.patches.empty()) in.patches = fluid::wing_surface_patches();
+  in.deformation.kernel = parse_rbf_kernel(c.string("deformation.kernel"));
+  in.deformation.radius = c.real("deformation.radius");
+  in.deformation.relative_tolerance = c.real("deformation.relative_tolerance");
+  in.deformation.max_centres = static_cast<int>(c.integer("deformation.max_centres"));
+  in.map.foot = c.string("interface.foot") == "rbf" ? FootInterpolation::rbf : FootInterpolation::barycentric;
+  in.vtk_every = c.integer("output.vtk_every");
+  return in;
+}
+
+std::unique_ptr<Accelerator> make_plunge_accelerator(const CaseFile& c, const ConvergenceMeasure& m) {
+  const std::string name = c.string("coupling.accelerator");
+  const double omega = c.real("coupling.omega");
+  if (!(omega > 0.0)) c.fail("coupling.omega", "must be > 0");
+  if (name != "iqn_ils") return make_accelerator(name, omega, m);
+  IqnIlsOptions o;
+  o.initial_omega = omega;
+  o.reused_steps = static_cast<int>(c.integer("coupling.reused_steps"));
+  o.filter = c.real("coupling.filter");
+  try {
+    o.validate();
+  } catch (const InputError& e) {
+    c.fail("coupling.reused_steps", e.what());
+  }
+  return std::make_unique<IqnIls>(o, m);
+}
+
+std::uint64_t plunge_fingerprint(const CaseFile& c, const PlungeInput& in, const PlungePlan& p,
+                          const structure::ShellModel& model, const fluid::MultiblockGrid& grid,
+                          const fluid::DualTimeOptions& fo) {
+  // Everything the coupled solution depends on; not the step count or output keys.
+  io::Fingerprint h;
+  h.text("fsi_plunge/1");
+  for (const auto& x : model.mesh().nodes) h.bytes(x.data(), 3 * sizeof(double));
+  for (const auto& t : model.mesh().triangles) h.bytes(t.data(), 3 * sizeof(int));
+  for (int i = 0; i < model.num_nodes(); ++i)
+    for (int d = 0; d < 6; ++d) h.integer(model.equation(i, d));
+  for (const char* k : {"material.E",
+                        "material.nu",
+                        "material.thickness",
+                        "material.density",
+                        "shell.alpha",
+                        "shell.rayleigh_mass",
+                        "shell.rayleigh_stiffness",
+                        "shell.tolerance",
+                        "water.density",
+                        "water.kinematic_viscosity",
+                        "water.speed",
+                        "water.length_unit",
+                        "flow.mach",
+                        "flow.prandtl",
+                        "flow.gamma",
+                        "flow.alpha",
+                        "flow.beta",
+                        "numerics.preconditioning_floor",
+                        "numerics.kappa",
+                        "numerics.limiter_k",
+                        "numerics.entropy_fix",
+                        "motion.amplitude",
+                        "motion.phase",
+                        "motion.chord",
+                        "coupling.omega",
+                        "coupling.relative_tolerance",
+                        "coupling.absolute_tolerance",
+                        "coupling.filter",
+                        "deformation.radius",
+                        "deformation.relative_tolerance"})
+    h.real(c.real(k));
+  for (const char* k : {"inertia.mass", "inertia.model", "numerics.limiter", "coupling.accelerator",
+                        "coupling.predictor", "deformation.kernel", "interface.foot"})
+    h.text(c.string(k));
+  for (const char* k : {"flow.inviscid", "numerics.preconditioning"}) h.integer(c.boolean(k) ? 1 : 0);
+  for (const char* k : {"shell.max_iterations", "coupling.max_subiterations", "coupling.reused_steps",
+                        "deformation.max_centres"})
+    h.integer(c.integer(k));
+  for (const auto& b : c.tables("fluid_bc")) {
+    h.text(b.string("name"));
+    h.integer(b.boolean("isothermal") ? 1 : 0);
+    h.real(b.real("temperature"));
+    h.real(b.real("pressure"));
+  }
+  for (const auto& name : in.patches) h.text(name);
+  h.real(in.hht.absolute_tolerance);
+  h.real(p.f);
+  h.real(p.dt);
+  for (double x : {fo.dt, fo.relative_tolerance, fo.absolute_tolerance, fo.cfl, fo.cfl_start,
+                   fo.krylov.tolerance, fo.rounding_floor, fo.pseudo_time_length})
+    h.real(x);
+  for (int x :
+       {fo.max_inner, fo.cfl_ramp, static_cast<int>(fo.bdf1_first_step), static_cast<int>(fo.inner_solver),
+        fo.krylov.restart, static_cast<int>(fo.relative_to_step_start)})
+    h.integer(x);
+  for (const auto& blk : grid.blocks()) {
+    h.integer(blk.ni());
+    h.integer(blk.nj());
+    h.integer(blk.nk());
+    const auto x = blk.real_nodes();
+    h.bytes(x.data(), x.size() * sizeof(Vec3));
+  }
+  return h.value();
+}
+
+}  // namespace fsi::coupling

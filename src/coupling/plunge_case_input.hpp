@@ -1,0 +1,63 @@
+#pragma once
+// Input of the fsi_plunge case (plunge_case.hpp): the case file read into the solvers'
+// options with every check before any output, the accelerator it names, and the
+// fingerprint of everything the coupled solution depends on (for the checkpoint).
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/case_file.hpp"
+#include "coupling/acceleration.hpp"
+#include "coupling/coupled_step.hpp"
+#include "coupling/dimensional_fluid.hpp"
+#include "coupling/interface_map.hpp"
+#include "coupling/mesh_deformation.hpp"
+#include "fluid/dual_time.hpp"
+#include "fluid/flow_conditions.hpp"
+#include "fluid/multiblock_grid.hpp"
+#include "fluid/residual.hpp"
+#include "structure/hht.hpp"
+#include "structure/shell_dynamics.hpp"
+#include "structure/shell_model.hpp"
+
+namespace fsi::coupling {
+
+/// One coupled run: reduced frequency, frequency [Hz], step [s], step count.
+struct PlungePlan {
+  double kg = 0.0, f = 0.0, dt = 0.0;
+  long steps = 0;
+  int steps_per_period = 0;
+};
+
+struct PlungeInput {
+  std::string name, where;
+  std::vector<PlungePlan> plans;
+  FluidUnits units;
+  fluid::FlowConditions conditions;
+  fluid::SpatialOptions spatial;
+  double z0 = 0.0, phase = 0.0, chord = 0.0;
+  structure::HhtOptions hht;
+  structure::ShellDynamicsOptions dynamics;
+  ConvergenceMeasure measure;
+  CoupledStepOptions coupling;
+  std::vector<std::string> patches;
+  MeshDeformationOptions deformation;
+  InterfaceMapOptions map;
+  double fit_periods = 1.0;
+  long vtk_every = 0;
+};
+
+/// The validated input (InputError naming the key otherwise); the model gives the HHT
+/// absolute tolerance's default.
+PlungeInput read_plunge_input(const CaseFile& c, const structure::ShellModel& model);
+/// The [coupling] accelerator (constant | aitken | iqn_ils with its options).
+std::unique_ptr<Accelerator> make_plunge_accelerator(const CaseFile& c, const ConvergenceMeasure& m);
+/// Hash of meshes, materials, water, flow, numerics, inner and coupling controls, motion
+/// and step; not time.periods or the output keys.
+std::uint64_t plunge_fingerprint(const CaseFile& c, const PlungeInput& in, const PlungePlan& p,
+                                 const structure::ShellModel& model, const fluid::MultiblockGrid& grid,
+                                 const fluid::DualTimeOptions& fo);
+
+}  // namespace fsi::coupling
