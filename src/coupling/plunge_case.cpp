@@ -60,7 +60,8 @@ const std::vector<std::string> kHistoryColumns = {"step",
                                                   "fluid_inner",
                                                   "fluid_converged",
                                                   "shell_iterations",
-                                                  "rbf_centres"};
+                                                  "rbf_centres",
+                                                  "C_P_root"};
 
 }  // namespace
 
@@ -319,28 +320,16 @@ PlungeRunSummary run_one(const CaseFile& c, const PlungeInput& in, const PlungeP
     const fluid::LoadTotals& tot = fluid_nd->last_totals();
     const fluid::LoadCoefficients k = fluid::coefficients(tot, ref);
     const Vec3 f_si = in.units.force() * tot.force, m_si = in.units.moment() * tot.moment;
-    rows.push_back({static_cast<double>(n),
-                    t,
-                    root_z,
-                    tip_z,
-                    tip_z - root_z,
-                    f_si.x(),
-                    f_si.y(),
-                    f_si.z(),
-                    m_si.x(),
-                    m_si.y(),
-                    m_si.z(),
-                    in.units.power() * tot.power,
-                    k.thrust,
-                    k.lift,
-                    k.power,
-                    static_cast<double>(rep.subiterations),
-                    rep.residual_norm,
-                    rep.converged ? 1.0 : 0.0,
+    rows.push_back({static_cast<double>(n), t, root_z, tip_z, tip_z - root_z, f_si.x(), f_si.y(), f_si.z(),
+                    m_si.x(), m_si.y(), m_si.z(), in.units.power() * tot.power, k.thrust, k.lift, k.power,
+                    static_cast<double>(rep.subiterations), rep.residual_norm, rep.converged ? 1.0 : 0.0,
                     static_cast<double>(fluid_nd->last_report().inner_iterations),
                     fluid_nd->last_report().converged ? 1.0 : 0.0,
                     static_cast<double>(shell_side.last_report().iterations),
-                    static_cast<double>(fluid_nd->last_deformation().centres)});
+                    static_cast<double>(fluid_nd->last_deformation().centres),
+                    // The seed's power coefficient (§5): the root's work against the fluid force,
+                    // −F_z v_root / (½ρU³ c s); C_P above integrates the wall's own velocity.
+                    -tot.force.z() * (plunge->velocity(t).z() / in.units.speed) / (0.5 * ref.area)});
     const bool quarter_output = quarter > 0 && n >= last_period && (n - last_period) % quarter == 0;
     if (in.vtk_every > 0 && n % in.vtk_every == 0)
       write_state(n, true);

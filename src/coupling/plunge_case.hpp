@@ -37,9 +37,10 @@
 // load of the moving support is the shell's own (ShellDynamics), not a load here.
 //
 // Outputs per run (tag = name, or name_kG<i> in a sweep): <tag>_history.csv (per
-// step: root and tip z, the fluid's force, moment and power in SI, C_T, C_L, C_P,
-// sub-iterations and interface residual, fluid inner iterations, shell Newton
-// iterations, RBF centres), <tag>_flow.pvd (flow .vtm series with vorticity and C_p)
+// step: root and tip z, the fluid's force, moment and power in SI, C_T, C_L, C_P =
+// −∫t·v_wall dA/(½ρU³cs), sub-iterations and interface residual, fluid inner
+// iterations, shell Newton iterations, RBF centres, and the seed's C_P_root =
+// −F_z v_root/(½ρU³cs), §5), <tag>_flow.pvd (flow .vtm series with vorticity and C_p)
 // and <tag>_shell.pvd (deformed mid-plate); the flow at t/T = 0, ¼, ½, ¾ of the last
 // period; <tag>_timing.csv (this run's steps: wall seconds per step split into the
 // fluid's inner iterations, grid deformation, wall loads, plate-surface mapping, the

@@ -120,8 +120,8 @@ std::unique_ptr<Accelerator> make_plunge_accelerator(const CaseFile& c, const Co
 }
 
 std::uint64_t plunge_fingerprint(const CaseFile& c, const PlungeInput& in, const PlungePlan& p,
-                          const structure::ShellModel& model, const fluid::MultiblockGrid& grid,
-                          const fluid::DualTimeOptions& fo) {
+                                 const structure::ShellModel& model, const fluid::MultiblockGrid& grid,
+                                 const fluid::DualTimeOptions& fo) {
   // Everything the coupled solution depends on; not the step count or output keys.
   io::Fingerprint h;
   h.text("fsi_plunge/1");

@@ -149,11 +149,13 @@ TEST(PlungeCase, ConvergesWithWaterUnitsAndRestartsBitForBit) {
     const double q_a = 0.5 * 1000.0 * 0.09 * 0.03;
     EXPECT_NEAR(r[col("C_T")], -r[col("Fx")] / q_a, 1e-12 * std::abs(r[col("Fz")] / q_a));
     EXPECT_NEAR(r[col("C_L")], r[col("Fz")] / q_a, 1e-12 * std::abs(r[col("Fz")] / q_a));
-    // The root moves as prescribed: z0 cos(2π f t).
-    EXPECT_NEAR(
-        r[col("root_z")],
-        0.0175 * std::cos(2.0 * std::numbers::pi * 1.82 * 0.3 / (std::numbers::pi * 0.1) * r[col("time")]),
-        1e-15);
+    // The root moves as prescribed: z0 cos(2π f t); the seed's power coefficient is
+    // −F_z v_root/(½ρU³ c s) with v_root = −z0 ω sin ωt.
+    const double omega = 2.0 * 1.82 * 0.3 / 0.1, t = r[col("time")];
+    EXPECT_NEAR(r[col("root_z")], 0.0175 * std::cos(omega * t), 1e-15);
+    const double v_root = -0.0175 * omega * std::sin(omega * t);
+    EXPECT_NEAR(r[col("C_P_root")], -r[col("Fz")] * v_root / (q_a * 0.3),
+                1e-12 * std::abs(r[col("Fz")] * v_root / (q_a * 0.3)) + 1e-15);
   }
   // Restart: 2 steps, then --restart to 3: the same bytes.
   run(case_text(2.0 / 16.0), part);
