@@ -14,6 +14,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <memory>
 #include <random>
 
 #include "core/error.hpp"
@@ -161,6 +162,61 @@ TEST(IqnIls, ReusedColumnsSolveTheNextStepOfALinearProblemAtOnce) {
       EXPECT_TRUE(fsi::testing::report_at_most("iqn-ils: reuse of the last step's columns, linear map",
                                                "updates in the second step", second - 1, 1));
   }
+}
+
+// Restart: the state saved between steps (columns, their steps, the step counter and
+// the weights; Aitken's factor) restored into a fresh accelerator continues exactly as
+// the original (bit for bit), on a nonlinear problem whose steps reuse columns.
+TEST(IqnIls, SavedStateContinuesBitForBit) {
+  std::mt19937 g(5);
+  const int n = 6;
+  const MatX a = random_matrix(n, 0.9 / std::sqrt(double(n)), g);
+  const auto map = [&](int step) {
+    return [&a, step](const VecX& v) {
+      VecX y = a * v + VecX::Constant(v.size(), 0.1 * step);
+      for (Eigen::Index i = 0; i < y.size(); ++i) y[i] += 0.2 * std::sin(v[i]);
+      return y;
+    };
+  };
+  IqnIlsOptions o;
+  o.initial_omega = 0.3;
+  o.reused_steps = 2;
+  o.block_sizes = {4, 2};
+  const auto check = [&](Accelerator& first, Accelerator& second) {
+    VecX x = VecX::Zero(n);
+    for (int s = 0; s < 3; ++s) solve_step(first, x, map(s), 60);
+    second.restore(first.save());
+    VecX x1 = x, x2 = x, x3 = x;
+    {
+      // The state matters: a fresh accelerator takes another path through step 3.
+      std::unique_ptr<Accelerator> fresh =
+          dynamic_cast<IqnIls*>(&first)
+              ? std::unique_ptr<Accelerator>(new IqnIls(o, {0.0, 1e-12}))
+              : std::unique_ptr<Accelerator>(new AitkenRelaxation(0.5, {0.0, 1e-12}));
+      IqnIls* probe = dynamic_cast<IqnIls*>(&first);
+      AcceleratorState before = first.save();
+      const int k_fresh = solve_step(*fresh, x3, map(3), 60);
+      VecX x4 = x;
+      std::unique_ptr<Accelerator> copy =
+          probe ? std::unique_ptr<Accelerator>(new IqnIls(o, {0.0, 1e-12}))
+                : std::unique_ptr<Accelerator>(new AitkenRelaxation(0.5, {0.0, 1e-12}));
+      copy->restore(before);
+      const int k_copy = solve_step(*copy, x4, map(3), 60);
+      EXPECT_TRUE(k_fresh != k_copy || (x3 - x4).norm() > 0.0);
+    }
+    for (int s = 3; s < 6; ++s) {
+      const int k1 = solve_step(first, x1, map(s), 60), k2 = solve_step(second, x2, map(s), 60);
+      EXPECT_EQ(k1, k2) << "step " << s;
+      EXPECT_EQ((x1 - x2).norm(), 0.0) << "step " << s;
+    }
+  };
+  IqnIls q1(o, {0.0, 1e-12}), q2(o, {0.0, 1e-12});
+  check(q1, q2);
+  AitkenRelaxation a1(0.5, {0.0, 1e-12}), a2(0.5, {0.0, 1e-12});
+  check(a1, a2);
+  // A state of the other method is refused, naming what is missing.
+  IqnIls q3(o, {0.0, 1e-12});
+  EXPECT_THROW(q3.restore(a1.save()), fsi::InputError);
 }
 
 TEST(IqnIls, BlockScalingMakesTheIterationsIndependentOfTheFieldUnits) {
