@@ -105,7 +105,9 @@ void declare_fsi_plunge_case(CaseSchema& s) {
   s.add(integer_key("coupling.max_subiterations", "sub-iterations per step at most", 30)).range(1, 1000);
   s.add(string_key("coupling.predictor", "interface displacement guess of a new step", "linear",
                    {"constant", "linear", "quadratic"}));
-  s.add(integer_key("coupling.reused_steps", "iqn_ils: past steps whose columns are kept", 8)).range(0, 1000);
+  // Default 0, measured on the tiny wing (8 steps from rest): reusing 8 past steps' columns
+  // took 5-18 sub-iterations per step (growing), without reuse 5-6 (validation/heathcote/fsi_plunge.md).
+  s.add(integer_key("coupling.reused_steps", "iqn_ils: past steps whose columns are kept", 0)).range(0, 1000);
   s.add(real_key("coupling.filter", "iqn_ils: QR1 filter epsilon", "", 1e-10)).non_negative();
   s.add(bool_key("coupling.fail_on_unconverged",
                  "stop (exit 3) at a step whose sub-iterations miss the tolerance (else warn)", false));
