@@ -78,7 +78,9 @@ void declare_fsi_plunge_case(CaseSchema& s) {
   s.add(real_key("water.speed", "free-stream speed U", "m/s", 0.3)).positive();
   s.add(real_key("water.length_unit", "metres per fluid-grid length unit", "m", 1.0)).positive();
   // motion and time
-  s.add(real_key("motion.amplitude", "plunge amplitude z0 of the root", "m", std::nullopt)).required();
+  s.add(real_key("motion.amplitude", "plunge amplitude z0 of the root", "m", std::nullopt))
+      .required()
+      .non_negative();
   s.add(
        real_key("motion.frequency", "plunge frequency f (or motion.kG / motion.kG_list)", "Hz", std::nullopt))
       .positive();
@@ -96,8 +98,7 @@ void declare_fsi_plunge_case(CaseSchema& s) {
   s.add(real_key("coupling.omega",
                  "relaxation factor (constant), its bound (aitken) or the first relaxation (iqn_ils)", "",
                  0.1))
-      .open_range(0.0, 1.0)
-      .non_negative();
+      .range(0.0, 1.0);  // and > 0 (make_plunge_accelerator): ω = 1 is the plain fixed-point iteration
   s.add(real_key("coupling.relative_tolerance", "sub-iterations stop at |r| <= this |x~|", "", 1e-4))
       .non_negative();
   s.add(real_key("coupling.absolute_tolerance", "sub-iterations stop at |r| <= this (m, rad)", "", 0.0))
