@@ -24,6 +24,7 @@
 #include "fluid/dual_time.hpp"
 #include "fluid/fluid_case.hpp"
 #include "fluid/fluid_case_input.hpp"
+#include "fluid/surface_pressure.hpp"
 #include "fluid/wing_grid.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv_writer.hpp"
@@ -126,6 +127,10 @@ void declare_fsi_plunge_case(CaseSchema& s) {
   s.add(string_array_key("loads.patches", "wall patches of the wing (empty: wing_upper, wing_lower)",
                          std::vector<std::string>{}));
   // output
+  s.add(real_array_key(
+      "output.cp_stations",
+      "span stations y/s of the chordwise C_p files <tag>_cp_<step>.csv (written with the flow)", "",
+      std::nullopt, std::vector<double>{0.25, 0.5, 0.75, 0.9}));
   s.add(string_key("output.tip_group", "mesh node group whose mean z is the tip displacement", "ymax"));
   s.add(integer_key("output.vtk_every", "flow and shell output every N steps (0: the last period's quarters)",
                     0))
@@ -219,6 +224,19 @@ PlungeRunSummary run_one(const CaseFile& c, const PlungeInput& in, const PlungeP
     c.fail("loads.patches", e.what());
   }
   DimensionalFluid fluid_side(*fluid_nd, in.units);
+  // Chordwise C_p rows at y/s on the undeformed wing (material stations).
+  std::optional<fluid::ChordwisePressure> cp_rows;
+  {
+    double span = 0.0;
+    for (const Vec3& x : model.mesh().nodes) span = std::max(span, x.y());
+    std::vector<double> ys;
+    for (double f : c.reals("output.cp_stations")) ys.push_back(f * span / length);
+    try {
+      cp_rows.emplace(fluid_nd->surface_loads(), ys);
+    } catch (const InputError& e) {
+      c.fail("output.cp_stations", e.what());
+    }
+  }
   fluid::LoadReference ref;
   ref.area = plate_area(model) / (length * length);
   ref.length = in.chord / length;
@@ -267,6 +285,9 @@ PlungeRunSummary run_one(const CaseFile& c, const PlungeInput& in, const PlungeP
     const std::string flow_file = fmt::format("{}_flow_{:06d}.vtm", tag, step);
     for (const auto& f : fluid::write_flow_vtk(out.file(flow_file), grid, solver.solution(), fs))
       (void)out.file(f.filename().string());
+    if (step > 0)  // wall tractions exist once a step has been solved
+      cp_rows->write_csv(out.file(fmt::format("{}_cp_{:06d}.csv", tag, step)), fluid_nd->surface_loads(),
+                         fs.pressure, 0.5 * fs.density * fs.velocity.squaredNorm());
     std::vector<Vec3> x(model.mesh().nodes.size());
     const auto u = shell.displacements();
     for (std::size_t a = 0; a < x.size(); ++a) x[a] = model.mesh().nodes[a] + u[a];

@@ -42,12 +42,11 @@
 // iterations, shell Newton iterations, RBF centres, and the seed's C_P_root =
 // −F_z v_root/(½ρU³cs), §5), <tag>_flow.pvd (flow .vtm series with vorticity and C_p)
 // and <tag>_shell.pvd (deformed mid-plate); the flow at t/T = 0, ¼, ½, ¾ of the last
-// period; <tag>_timing.csv (this run's steps: wall seconds per step split into the
-// fluid's inner iterations, grid deformation, wall loads, plate-surface mapping, the
-// shell, and the rest: coupling and output); <name>_summary.csv with one row per kG:
-// mean C_T, C_P and η over the fitted
-// periods, tip amplitude ratio a_tip/z0 and phase lag (harmonic_fit.hpp), mean
-// sub-iterations.
+// period, each with <tag>_cp_<step>.csv, the chordwise C_p at the span stations
+// output.cp_stations (y/s; surface_pressure.hpp); <tag>_timing.csv (this run's steps: wall seconds per step
+// split into the fluid's inner iterations, grid deformation, wall loads, plate-surface mapping, the shell,
+// and the rest: coupling and output); <name>_summary.csv with one row per kG: mean C_T, C_P and η over the
+// fitted periods, tip amplitude ratio a_tip/z0 and phase lag (harmonic_fit.hpp), mean sub-iterations.
 //
 // Checkpoint/restart (one kG): every output.checkpoint_every steps and at the end, the
 // committed coupled state (plunge_checkpoint.hpp) goes atomically to

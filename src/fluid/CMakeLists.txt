@@ -31,6 +31,7 @@ add_library(fsi_fluid STATIC
   dual_time_checkpoint.cpp
   # surface loads on wall patches
   surface_loads.cpp
+  surface_pressure.cpp
   theodorsen.cpp
   # case driver
   fluid_case_input.cpp

@@ -62,6 +62,8 @@ fsi_add_test(test_boundary_conditions SOURCES test_boundary_conditions.cpp
              LABELS unit TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_surface_loads SOURCES test_surface_loads.cpp
              LABELS verification TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_surface_pressure SOURCES test_surface_pressure.cpp
+             LABELS verification TIMEOUT 60 LIBS fsi_fluid)
 
 # Tests of the unsteady solver on moving and deforming grids. test_dual_time_order runs ~50 s alone
 # (the M 0.05 Newton-Krylov order study on 32² is most of it); its timeout allows a loaded machine.
