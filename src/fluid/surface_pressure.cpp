@@ -31,9 +31,10 @@ ChordwisePressure::ChordwisePressure(const SurfaceLoads& loads, std::span<const 
     if (rows[i] - rows[i - 1] > tol) gap = std::max(gap, rows[i] - rows[i - 1]);
   for (double y : stations_y) {
     if (!std::isfinite(y) || y < lo - gap - tol || y > hi + gap + tol)
-      throw InputError(fmt::format("surface pressure: span station y = {} lies outside the wall, whose face rows "
-                                   "span y in [{}, {}] (row spacing up to {})",
-                                   y, lo, hi, gap));
+      throw InputError(
+          fmt::format("surface pressure: span station y = {} lies outside the wall, whose face rows "
+                      "span y in [{}, {}] (row spacing up to {})",
+                      y, lo, hi, gap));
     SpanStation s;
     s.y = y;
     double best = std::numeric_limits<double>::infinity();
@@ -64,7 +65,8 @@ void ChordwisePressure::write_csv(const std::filesystem::path& file, const Surfa
     for (std::size_t i : stations_[s].faces) {
       const WallFace& f = loads.faces().at(i);
       csv.row({static_cast<double>(s), stations_[s].y, f.centre.x(), f.centre.y(), f.centre.z(),
-               static_cast<double>(f.patch), pressure_coefficient(loads.tractions().at(i), f.normal, p_inf, q_inf)});
+               static_cast<double>(f.patch),
+               pressure_coefficient(loads.tractions().at(i), f.normal, p_inf, q_inf)});
     }
 }
 

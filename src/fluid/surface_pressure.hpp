@@ -23,8 +23,8 @@
 namespace fsi::fluid {
 
 struct SpanStation {
-  double y = 0.0;      ///< requested station
-  double y_row = 0.0;  ///< y of the face row taken (reference grid)
+  double y = 0.0;                  ///< requested station
+  double y_row = 0.0;              ///< y of the face row taken (reference grid)
   std::vector<std::size_t> faces;  ///< indices into SurfaceLoads::faces(), by patch then x
 };
 

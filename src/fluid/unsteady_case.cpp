@@ -17,6 +17,7 @@
 #include "fluid/fluid_case_input.hpp"
 #include "fluid/grid_motion.hpp"
 #include "fluid/surface_loads.hpp"
+#include "fluid/surface_pressure.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv_writer.hpp"
 #include "io/vtk_writer.hpp"
@@ -83,6 +84,11 @@ void declare_fluid_unsteady_case(CaseSchema& s) {
   s.add(bool_key("output.vtk", "write the flow as a VTK series <name>.pvd", true));
   s.add(integer_key("output.vtk_every", "flow output every N steps (0: only the last step)", 0))
       .range(0, kMaxSteps);
+  s.add(real_array_key(
+      "output.cp_stations",
+      "span stations y (grid units) of chordwise C_p files <name>_cp_<step>.csv of the [loads] "
+      "patches, written with the flow (empty: none)",
+      "", std::nullopt, std::vector<double>{}));
   s.add(integer_key("output.checkpoint_every", "checkpoint every N steps (0: only at the end)", 0))
       .range(0, kMaxSteps);
 }
@@ -296,10 +302,23 @@ UnsteadyCaseSummary run_fluid_unsteady_case(const CaseFile& c, io::OutputDir& ou
   log::info("{}: {} blocks, {} cells, M = {}, Re = {}, dt = {}, {} steps, motion {}", name,
             grid.block_count(), grid.cell_count(), conditions.mach, conditions.reynolds, o.dt, time.steps,
             motion.type);
+  const int solver_first_step = solver.step();
+  std::optional<ChordwisePressure> cp_rows;
+  if (!c.reals("output.cp_stations").empty()) {
+    if (!loads) c.fail("output.cp_stations", "needs wall patches in [loads]");
+    try {
+      cp_rows.emplace(*loads, c.reals("output.cp_stations"));
+    } catch (const InputError& e) {
+      c.fail("output.cp_stations", e.what());
+    }
+  }
   const auto write_flow = [&](int step) {
     const std::string file = fmt::format("{}_{:06d}.vtm", name, step);
     for (const auto& f : write_flow_vtk(out.file(file), grid, solver.solution(), fs))
       (void)out.file(f.filename().string());
+    if (cp_rows && step > solver_first_step)  // tractions of a step solved by this run
+      cp_rows->write_csv(out.file(fmt::format("{}_cp_{:06d}.csv", name, step)), *loads, fs.pressure,
+                         0.5 * fs.density * fs.velocity.squaredNorm());
     vtk_steps.push_back(step);
   };
   if (write_vtk && vtk_every > 0 && solver.step() == 0) write_flow(0);

@@ -15,7 +15,8 @@
 //            leaves the bounding box fixed, for tests of deforming grids)
 //   [loads]  patches, moment_point, reference_area, reference_length, lift_direction
 //   [initial] lift_velocity (initial state u_inf + value |u_inf| e_lift: an asymmetric start)
-//   [output] vtk, vtk_every, checkpoint_every
+//   [output] vtk, vtk_every, checkpoint_every, cp_stations (span stations y of chordwise
+//            C_p CSV files <name>_cp_<step>.csv written with the flow: surface_pressure.hpp)
 // Outputs: <name>.pvd with <name>_<step>.vtm (flow as fluid_steady), <name>_steps.csv
 // (per step: inner iterations, convergence, largest residual drop last/first over the
 // equations above inner.absolute_tolerance, and the final L2 of R*/V per equation),
