@@ -26,6 +26,7 @@
 
 #include "core/case_file.hpp"
 #include "fluid/unsteady_case.hpp"
+#include "support/csv_table.hpp"
 #include "support/report.hpp"
 
 namespace {
@@ -40,21 +41,7 @@ struct Shedding {
   double strouhal = 0, mean_drag = 0, lift_amplitude = 0, drag_change = 0;
 };
 
-std::vector<std::vector<double>> read_csv(const fs::path& file, std::vector<std::string>& header) {
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  std::stringstream hs(line);
-  for (std::string h; std::getline(hs, h, ',');) header.push_back(h);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::vector<double> r;
-    for (std::string v; std::getline(ls, v, ',');) r.push_back(std::stod(v));
-    rows.push_back(r);
-  }
-  return rows;
-}
+using fsi::testing::read_csv;
 
 std::optional<Shedding> shedding(const fs::path& loads) {
   std::vector<std::string> h;

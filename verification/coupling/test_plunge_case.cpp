@@ -21,6 +21,7 @@
 #include "core/error.hpp"
 #include "coupling/plunge_case.hpp"
 #include "io/checkpoint.hpp"
+#include "support/csv_table.hpp"
 #include "support/report.hpp"
 
 using namespace fsi;
@@ -108,21 +109,7 @@ fs::path fresh(const std::string& name) {
   return d;
 }
 
-std::vector<std::vector<double>> read_csv(const fs::path& p, std::vector<std::string>& header) {
-  std::ifstream in(p);
-  std::string line;
-  std::getline(in, line);
-  std::stringstream hs(line);
-  for (std::string h; std::getline(hs, h, ',');) header.push_back(h);
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::vector<double> r;
-    for (std::string v; std::getline(ls, v, ',');) r.push_back(std::stod(v));
-    rows.push_back(r);
-  }
-  return rows;
-}
+using fsi::testing::read_csv;
 
 }  // namespace
 
