@@ -1,4 +1,4 @@
-# Heathcote flexible plunging wings (dry structural part; the FSI validation comes with the coupling).
+# Heathcote flexible plunging wings: the dry structural part, the 2D section and the coupled case.
 # Full sweep of both case files (long), and a reduced default version (one kG, 2 short periods).
 fsi_add_test(test_heathcote_dry SOURCES test_heathcote_dry.cpp LABELS validation long TIMEOUT 5400
              LIBS fsi_structure fsi_io)
@@ -14,3 +14,7 @@ fsi_add_test(test_plunge_frequency_response SOURCES test_plunge_frequency_respon
 # about 40 min on one core).
 fsi_add_test(validation_plunge_section SOURCES test_plunge_section.cpp LABELS validation long TIMEOUT 7200
              LIBS fsi_fluid)
+# Aitken vs IQN-ILS sub-iterations on the shipped coupled case reduced to the tiny wing
+# (label long, about 2.5 min on one core).
+fsi_add_test(validation_fsi_accelerators SOURCES test_fsi_accelerators.cpp LABELS validation long TIMEOUT 1800
+             LIBS fsi_coupling)
