@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <random>
 
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -21,26 +22,23 @@ OutputDir::~OutputDir() {
 }
 
 void OutputDir::check_writable() const {
-  std::vector<fs::path> created;  // innermost last
-  for (fs::path p = staging_; !p.empty() && !fs::exists(p); p = p.parent_path()) {
-    created.insert(created.begin(), p);
-    if (p == p.parent_path()) break;
-  }
-  const auto undo = [&] {
-    std::error_code ignored;
-    for (auto it = created.rbegin(); it != created.rend(); ++it) fs::remove(*it, ignored);
-  };
-  std::error_code ec;
-  fs::create_directories(staging_, ec);
-  if (ec) {
-    undo();
-    throw InputError(fmt::format("{}: cannot create the output folder: {}", dir_.string(), ec.message()));
-  }
-  const fs::path probe = staging_ / ".write_test";
+  // Probe the nearest folder that exists (the staging folder itself, or the ancestor the
+  // run would create it in) with a file of a unique name, creating no folder: creating
+  // and removing missing parents raced with concurrent runs into sibling folders (one
+  // run's clean-up removed a parent another had just created).
+  fs::path p = staging_;
+  while (!p.empty() && !fs::exists(p)) p = p.parent_path();
+  if (p.empty()) p = fs::current_path();
+  if (!fs::is_directory(p))
+    throw InputError(
+        fmt::format("{}: cannot create the output folder: {} is not a folder", dir_.string(), p.string()));
+  std::random_device rd;
+  const fs::path probe = p / fmt::format(".fsi_write_test_{:08x}{:08x}", rd(), rd());
   const bool ok = static_cast<bool>(std::ofstream(probe) << "probe\n");
+  std::error_code ec;
   fs::remove(probe, ec);
-  undo();
-  if (!ok) throw InputError(fmt::format("{}: the output folder is not writable", dir_.string()));
+  if (!ok)
+    throw InputError(fmt::format("{}: the output folder is not writable ({})", dir_.string(), p.string()));
 }
 
 fs::path OutputDir::file(const std::string& name) {

@@ -16,9 +16,9 @@ class OutputDir {
   OutputDir(const OutputDir&) = delete;
   OutputDir& operator=(const OutputDir&) = delete;
 
-  /// Throws InputError when the folder cannot be created or written (checked by
-  /// creating and removing a probe file in the staging area; folders it had to
-  /// create are removed again). Call before computing anything.
+  /// Throws InputError when the folder cannot be created or written (checked with a
+  /// probe file in the nearest existing folder on the way to it; no folder is created).
+  /// Call before computing anything.
   void check_writable() const;
   /// Path to write `name` (relative, may contain sub-folders) in the staging area.
   std::filesystem::path file(const std::string& name);

@@ -71,8 +71,10 @@ TEST(FsiAccelerators, IqnIlsNeedsNoMoreSubiterationsThanAitkenForTheSameSolution
   const AcceleratorRun aitken = run("aitken", "0.5");
   EXPECT_EQ(iqn.summary.unconverged_steps, 0);
   EXPECT_EQ(aitken.summary.unconverged_steps, 0);
-  fsi::testing::report("tiny flexible wing, IQN-ILS", "mean sub-iterations", iqn.summary.mean_subiterations, 0.0, true);
-  fsi::testing::report("tiny flexible wing, Aitken", "mean sub-iterations", aitken.summary.mean_subiterations, 0.0, true);
+  fsi::testing::report("tiny flexible wing, IQN-ILS", "mean sub-iterations", iqn.summary.mean_subiterations,
+                       0.0, true);
+  fsi::testing::report("tiny flexible wing, Aitken", "mean sub-iterations", aitken.summary.mean_subiterations,
+                       0.0, true);
   EXPECT_LE(iqn.summary.mean_subiterations, aitken.summary.mean_subiterations);
   ASSERT_EQ(iqn.tip.size(), aitken.tip.size());
   double diff = 0.0, lo = 1e300, hi = -1e300;
@@ -81,6 +83,6 @@ TEST(FsiAccelerators, IqnIlsNeedsNoMoreSubiterationsThanAitkenForTheSameSolution
     lo = std::min(lo, iqn.tip[i]);
     hi = std::max(hi, iqn.tip[i]);
   }
-  EXPECT_TRUE(fsi::testing::report_at_most("tiny flexible wing: IQN-ILS vs Aitken", "max |dz_tip| / tip range",
-                                      diff / (hi - lo), 1e-3));
+  EXPECT_TRUE(fsi::testing::report_at_most("tiny flexible wing: IQN-ILS vs Aitken",
+                                           "max |dz_tip| / tip range", diff / (hi - lo), 1e-3));
 }
