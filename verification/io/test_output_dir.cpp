@@ -92,3 +92,32 @@ TEST(OutputDir, AFolderThatCannotBeCreatedIsAnError) {
   }
   fs::remove_all(d);
 }
+
+// check_writable, before a solve: a writable place (a folder several levels deep that
+// does not exist yet) passes and creates nothing; a file where a folder is needed, and a
+// folder without write permission, are InputErrors naming the folder.
+TEST(OutputDir, CheckWritableCreatesNothingAndNamesTheBadFolder) {
+  const fs::path d = fresh("writable");
+  OutputDir deep(d / "a" / "b" / "c");
+  EXPECT_NO_THROW(deep.check_writable());
+  EXPECT_FALSE(fs::exists(d / "a"));
+  EXPECT_TRUE(fs::is_empty(d));  // the probe file is gone
+  std::ofstream(d / "plain_file") << "x";
+  OutputDir blocked(d / "plain_file" / "out");
+  try {
+    blocked.check_writable();
+    ADD_FAILURE() << "no error for a file in the way";
+  } catch (const fsi::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("plain_file"), std::string::npos) << e.what();
+  }
+  const fs::path ro = d / "read_only";
+  fs::create_directories(ro);
+  fs::permissions(ro, fs::perms::owner_read | fs::perms::owner_exec);
+  // root ignores permission bits: only assert where the probe really cannot be written
+  if (!static_cast<bool>(std::ofstream(ro / "try"))) {
+    OutputDir no_write(ro / "out");
+    EXPECT_THROW(no_write.check_writable(), fsi::InputError);
+  }
+  fs::permissions(ro, fs::perms::owner_all);
+  fs::remove_all(d);
+}
