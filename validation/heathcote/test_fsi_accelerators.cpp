@@ -18,21 +18,13 @@
 #include "case_text.hpp"
 #include "coupling/plunge_case.hpp"
 #include "support/csv_table.hpp"
+#include "support/plunge_schema.hpp"
 #include "support/report.hpp"
 
 namespace fs = std::filesystem;
 using namespace fsi;
 
 namespace {
-
-CaseSchema schema() {
-  CaseSchema s;
-  s.add(string_key("case.type", "", std::nullopt, {"fsi_plunge"})).required();
-  s.add(string_key("case.name", "", "case"));
-  s.add(string_key("case.description", "", ""));
-  coupling::declare_fsi_plunge_case(s);
-  return s;
-}
 
 struct AcceleratorRun {
   coupling::PlungeRunSummary summary;
@@ -49,7 +41,7 @@ AcceleratorRun run(const std::string& accelerator, const std::string& omega) {
   fsi::testing::set_value(t, "response", "periods", "0.25");
   fsi::testing::set_value(t, "coupling", "accelerator", "\"" + accelerator + "\"");
   fsi::testing::set_value(t, "coupling", "omega", omega);
-  static const CaseSchema s = schema();
+  static const CaseSchema s = fsi::testing::fsi_plunge_schema();
   const CaseFile c = CaseFile::parse(t, "flexible_fsi.toml", s);
   const fs::path dir = fs::temp_directory_path() / ("fsi_accelerators_" + accelerator);
   fs::remove_all(dir);

@@ -22,21 +22,13 @@
 #include "coupling/plunge_case.hpp"
 #include "io/checkpoint.hpp"
 #include "support/csv_table.hpp"
+#include "support/plunge_schema.hpp"
 #include "support/report.hpp"
 
 using namespace fsi;
 namespace fs = std::filesystem;
 
 namespace {
-
-CaseSchema schema() {
-  CaseSchema s;
-  s.add(string_key("case.type", "", std::nullopt, {"fsi_plunge"})).required();
-  s.add(string_key("case.name", "", "case"));
-  s.add(string_key("case.description", "", ""));
-  coupling::declare_fsi_plunge_case(s);
-  return s;
-}
 
 // 16 steps per period at kG = 1.82 (f = 1.738 Hz); `periods` 1/16 per step.
 std::string case_text(double periods, const std::string& extra = "", double E = 193e9) {
@@ -92,7 +84,7 @@ checkpoint_every = 1
 
 std::vector<coupling::PlungeRunSummary> run(const std::string& text, const fs::path& dir,
                                             bool restart = false) {
-  static const CaseSchema s = schema();
+  static const CaseSchema s = fsi::testing::fsi_plunge_schema();
   const CaseFile c = CaseFile::parse(text, "wing.toml", s);
   io::OutputDir out(dir);
   return coupling::run_fsi_plunge_case(c, out, restart);
