@@ -20,6 +20,7 @@ FluidParticipant::FluidParticipant(fluid::DualTimeSolver& solver, const fluid::R
       loads_(solver.grid(), options_.wall_patches) {
   const fluid::MultiblockGrid& grid = solver.grid();
   if (loads_.faces().empty()) throw InputError("fluid participant: the wall patches have no faces");
+  loads_.set_reference_pressure(options_.reference_pressure);
   // Wall nodes: the four corners of every wall face, each node once. Grid nodes at the
   // same position (the closed trailing edge and the collapsed tip of a C-H wing grid
   // have an upper and a lower node there) are one surface point: they move together

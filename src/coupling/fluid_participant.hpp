@@ -52,6 +52,10 @@ struct FluidParticipantOptions {
   std::function<RigidMotion(double t)> rigid;
   /// Point the total moment of last_totals() is taken about (absolute axes, grid units).
   Vec3 moment_point = Vec3::Zero();
+  /// Pressure of no load (fluid::SurfaceLoads::set_reference_pressure, grid units): the
+  /// free stream's p∞ for a wing whose wall surface is open at the root (fsi_plunge),
+  /// 0 for absolute-pressure loads (a closed surface does not notice either way).
+  double reference_pressure = 0.0;
 };
 
 class FluidParticipant final : public CouplingParticipant {

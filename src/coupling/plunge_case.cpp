@@ -206,6 +206,9 @@ PlungeRunSummary run_one(const CaseFile& c, const PlungeInput& in, const PlungeP
   po.wall_patches = in.patches;
   po.deformation = in.deformation;
   po.map = in.map;
+  // Gauge loads: the wall surface ends open at the root plane, where absolute p∞ would
+  // put a spurious spanwise force p∞ A_root on the tip (fluid/surface_loads.hpp).
+  po.reference_pressure = fs.pressure;
   const double length = in.units.length;
   // The grid is built at the body's position of t = 0: it moves by z(t) − z(0) (a
   // constant offset from the shell's absolute z(t), which a uniform stream does not see).

@@ -100,6 +100,12 @@ void SurfaceLoads::update_geometry(const MultiblockGrid& grid) {
   }
 }
 
+void SurfaceLoads::set_reference_pressure(double pressure) {
+  if (!std::isfinite(pressure))
+    throw InputError(fmt::format("surface loads: reference pressure {} must be finite", pressure));
+  reference_pressure_ = pressure;
+}
+
 void SurfaceLoads::from_residual(const Residual& residual) {
   for (std::size_t f = 0; f < faces_.size(); ++f) {
     const WallFace& w = faces_[f];
@@ -110,7 +116,7 @@ void SurfaceLoads::from_residual(const Residual& residual) {
     // (F − F_v)·S with S towards increasing index; out of the fluid on a max face.
     const double* flux = residual.face_flux(w.block, w.direction).cell(w.slot);
     const Vec3 momentum(flux[1], flux[2], flux[3]);
-    tractions_[f] = (w.is_max ? 1.0 : -1.0) * momentum / w.area;
+    tractions_[f] = (w.is_max ? 1.0 : -1.0) * momentum / w.area - reference_pressure_ * w.normal;
   }
 }
 
@@ -118,7 +124,7 @@ void SurfaceLoads::from_fields(const std::function<double(const Vec3&)>& pressur
                                const std::function<Mat3(const Vec3&)>& stress) {
   for (std::size_t f = 0; f < faces_.size(); ++f) {
     const WallFace& w = faces_[f];
-    Vec3 t = pressure(w.centre) * w.normal;
+    Vec3 t = (pressure(w.centre) - reference_pressure_) * w.normal;
     if (stress) t -= stress(w.centre) * w.normal;
     tractions_[f] = t;
   }

@@ -10,6 +10,16 @@
 //   the body), τ = μ(∇u + ∇uᵀ − ⅔(∇·u)I) (seed eq. 2; Stokes),
 // so F = Σ_f t_f A_f, M = Σ_f (x_f − x₀) × t_f A_f.
 //
+// Reference (gauge) pressure: the tractions are ((p − p_ref) I − τ) n with p_ref set
+// by set_reference_pressure (0: absolute). On a closed surface a uniform p_ref has no
+// net force or moment, so the choice changes nothing; on an OPEN wall surface it does.
+// The wing grid's wall ends at the root symmetry plane, so the absolute free-stream
+// pressure integrates to p∞ A_root e_y there, a spanwise force on the tip that does
+// not exist on the real wing (water at ambient pressure is also inside the root
+// clamp, the structure is loaded by p − p∞ only). At M∞ 0.05 it is ρU²/(γM²) A_root:
+// ≈ 21 N on the Heathcote wing, half the Euler load of the steel plate, and it grows
+// as 1/M². Structural loads therefore use p_ref = p∞ (coupling/fluid_participant).
+//
 // Sources of the face tractions:
 //   from_residual  the momentum part of the residual's own wall-face flux (F − F_v)·S_out
 //                  divided by |S| (Residual::face_flux after evaluate). This is the
@@ -97,9 +107,14 @@ class SurfaceLoads {
   /// moved: the moment arms and tractions then refer to the moved faces). The grid must
   /// be the one the loads were built on.
   void update_geometry(const MultiblockGrid& grid);
-  /// Tractions from the wall-face fluxes of the residual's last evaluate() (see the header).
+  /// The pressure subtracted from every traction from now on (see the header); InputError
+  /// unless finite.
+  void set_reference_pressure(double pressure);
+  double reference_pressure() const { return reference_pressure_; }
+  /// Tractions from the wall-face fluxes of the residual's last evaluate() (see the
+  /// header), less p_ref n.
   void from_residual(const Residual& residual);
-  /// Tractions (p I − τ) n at the face centres; `stress` may be empty (inviscid).
+  /// Tractions ((p − p_ref) I − τ) n at the face centres; `stress` may be empty (inviscid).
   void from_fields(const std::function<double(const Vec3&)>& pressure,
                    const std::function<Mat3(const Vec3&)>& stress = {});
 
@@ -113,6 +128,7 @@ class SurfaceLoads {
  private:
   std::vector<WallFace> faces_;
   std::vector<Vec3> tractions_;
+  double reference_pressure_ = 0.0;
 };
 
 }  // namespace fsi::fluid

@@ -266,6 +266,9 @@ UnsteadyCaseSummary run_fluid_unsteady_case(const CaseFile& c, io::OutputDir& ou
     c.fail("loads.patches", e.what());
   }
   if (loads->faces().empty()) loads.reset();
+  // Gauge tractions (p − p∞): the same totals on a closed wall, the physical ones on a
+  // wall left open at a symmetry plane (fluid/surface_loads.hpp).
+  if (loads) loads->set_reference_pressure(fs.pressure);
   ref.density = fs.density;
   ref.speed = fs.velocity.norm();
   ref.area = c.real("loads.reference_area");

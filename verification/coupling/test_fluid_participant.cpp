@@ -90,6 +90,24 @@ TEST(FluidParticipant, QuiescentUniformPressureGivesConservativePlateLoads) {
       (force - s.participant->last_total_force()).norm() / f_exact.norm(), 1e-13));
 }
 
+// The same quiescent fluid with the free stream's pressure as the pressure of no load:
+// every gauge traction is p − p of one number, so the plate loads vanish exactly (the
+// open single-face wall of this box would otherwise carry p0 A, as above).
+TEST(FluidParticipant, ReferencePressureLeavesNoLoadAtRest) {
+  PlateBox s;
+  FluidParticipantOptions po;
+  po.deformation.radius = 0.5;
+  po.deformation.relative_tolerance = 1e-12;
+  po.reference_pressure = s.fs.pressure;
+  FluidParticipant gauge(*s.solver, *s.residual, s.plate, s.triangles, po);
+  const VecX loads = gauge.solve(VecX::Zero(6 * gauge.plate_node_count()));
+  // Zero to one rounding of p0 per face (1e-16 p0) through the RBF load transfer.
+  EXPECT_TRUE(fsi::testing::report_at_most("fluid participant: gauge plate loads at rest", "max |f| / p0",
+                                           loads.cwiseAbs().maxCoeff() / s.fs.pressure, 1e-14));
+  EXPECT_TRUE(fsi::testing::report_at_most("fluid participant: gauge wall force at rest", "|F| / p0",
+                                           gauge.last_total_force().norm() / s.fs.pressure, 1e-14));
+}
+
 TEST(FluidParticipant, PlateTranslationMovesTheWallAndRedoEqualsAFreshSolve) {
   PlateBox s, fresh;
   const int np = s.participant->plate_node_count();

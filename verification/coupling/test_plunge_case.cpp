@@ -135,6 +135,12 @@ TEST(PlungeCase, ConvergesWithWaterUnitsAndRestartsBitForBit) {
     const double v_root = -0.0175 * omega * std::sin(omega * t);
     EXPECT_NEAR(r[col("C_P_root")], -r[col("Fz")] * v_root / (q_a * 0.3),
                 1e-12 * std::abs(r[col("Fz")] * v_root / (q_a * 0.3)) + 1e-15);
+    // Gauge loads: the wall is open at the root plane, where the absolute free-stream
+    // pressure p∞ = ρU²/(γM²) = 25.7 kPa would put p∞ A_root ≈ 21 N (A_root = 0.0822 c²
+    // for a NACA0012) on the tip along −y. The gauge spanwise force is of order
+    // ½ρU² |C_p| A_root ≤ 3 · 45 Pa · A_root (|C_p| ≤ 3 on a plunging tip), below 0.6 % of that.
+    const double spurious = 1000.0 * 0.09 / (1.4 * 0.05 * 0.05) * 0.0822 * 0.01;
+    EXPECT_LT(std::abs(r[col("Fy")]), 0.01 * spurious) << "step " << r[col("step")];
   }
   // Restart: 2 steps, then --restart to 3: the same bytes.
   run(case_text(2.0 / 16.0), part);

@@ -70,6 +70,28 @@ FreeStream free_stream(double mach, double reynolds) {
   return make_free_stream(fc);
 }
 
+// A fluid at rest (uniform p∞, T∞, u = 0) on g with its residual evaluated once, so
+// that the wall-face fluxes hold exactly p∞ S (no velocity, gradient or dissipation).
+struct FluidAtRest {
+  FreeStream fs;
+  BoundaryConditions bcs;
+  Residual res;
+  FlowField q, r;
+  FluidAtRest(const MultiblockGrid& g, double mach)
+      : fs(at_rest(free_stream(mach, 100.0))),
+        bcs(g, fs),
+        res(g, fs.gas, SpatialOptions{}),
+        q(g, fs.primitive),
+        r(g, fs.primitive) {
+    bcs.apply(g, q);
+    res.evaluate(q, r);
+  }
+  static FreeStream at_rest(FreeStream f) {
+    f.primitive.segment<3>(kU).setZero();
+    return f;
+  }
+};
+
 }  // namespace
 
 TEST(SurfaceLoads, UniformPressureOnClosedSurfaceGivesNoForceOrMoment) {
@@ -88,15 +110,9 @@ TEST(SurfaceLoads, UniformPressureOnClosedSurfaceGivesNoForceOrMoment) {
   EXPECT_TRUE(
       report_at_most("uniform p, face-centre values", "|M| / (p A L)", t.moment.norm() / scale, 1e-13));
   // (b) through the residual: a fluid at rest, uniform p and T, viscous, no-slip walls.
-  const FreeStream fs = free_stream(0.1, 100.0);
-  Vec5 rest = fs.primitive;
-  rest.segment<3>(kU).setZero();
-  BoundaryConditions bcs(g, fs);
-  Residual res(g, fs.gas, SpatialOptions{});
-  FlowField q(g, rest), r(g, rest);
-  bcs.apply(g, q);
-  res.evaluate(q, r);
-  loads.from_residual(res);
+  const FluidAtRest rest(g, 0.1);
+  const FreeStream& fs = rest.fs;
+  loads.from_residual(rest.res);
   t = loads.totals(x0);
   EXPECT_TRUE(report_at_most("uniform p, residual fluxes", "|F| / (p A)", t.force.norm() / scale, 1e-13));
   EXPECT_TRUE(report_at_most("uniform p, residual fluxes", "|M| / (p A L)", t.moment.norm() / scale, 1e-13));
@@ -289,6 +305,47 @@ TEST(SurfaceLoads, WallForceEqualsMomentumBalanceOfTheResidual) {
       report_at_most("momentum balance", "|sum_c R_c - F| / sum |t| A", (sum - t.force).norm() / pa, 1e-12));
   // The check is not empty: the flow loads the walls unevenly.
   EXPECT_GT(t.force.norm() / pa, 1e-3);
+}
+
+// An open wall surface (one face of a box, the others far field): the uniform pressure
+// integrates to p A n there, a net force that a closed body would not feel. With the
+// reference pressure p_ref = p every traction is the gauge one: exactly zero at rest,
+// and a linear field gives (p(x̄) − p_ref) A n. The wing grid's open root is this case
+// (surface_loads.hpp).
+TEST(SurfaceLoads, ReferencePressureGivesGaugeLoadsOnAnOpenSurface) {
+  BoxSpec b = wall_box(6, 0.1);
+  b.patch_types = {"wall", "farfield", "farfield", "farfield", "farfield", "farfield"};
+  const MultiblockGrid g = cartesian_box(b);
+  SurfaceLoads loads(g);
+  const FluidAtRest rest(g, 0.05);
+  const FreeStream& fs = rest.fs;
+  loads.from_residual(rest.res);
+  const double area = b.ly * b.lz;
+  LoadTotals t = loads.totals(Vec3::Zero());
+  // Absolute: F = p A (−e_x) (the x-min face's normal out of the fluid); round-off of
+  // the sum of 42 face vectors of size p A_f.
+  EXPECT_TRUE(report_at_most("open face, absolute p", "|F + p A e_x| / (p A)",
+                             (t.force + fs.pressure * area * Vec3::UnitX()).norm() / (fs.pressure * area),
+                             1e-13));
+  loads.set_reference_pressure(fs.pressure);
+  loads.from_residual(rest.res);
+  t = loads.totals(Vec3::Zero());
+  // Gauge: each traction is p n − p n of the same face normal, exactly representable
+  // differences of equal numbers: zero up to one rounding of p (~1e-16 p).
+  EXPECT_TRUE(
+      report_at_most("open face, gauge p", "|F| / (p A)", t.force.norm() / (fs.pressure * area), 1e-14));
+  // A linear field through from_fields: (p0 + g·x̄ − p_ref) A (−e_x), x̄ the face centroid.
+  const Vec3 grad(3.0, -2.0, 5.0);
+  const double p0 = 10.0;
+  loads.set_reference_pressure(7.5);
+  loads.from_fields([&](const Vec3& x) { return p0 + grad.dot(x); });
+  t = loads.totals(Vec3::Zero());
+  const Vec3 centroid = b.origin + Vec3(0.0, 0.5 * b.ly, 0.5 * b.lz);
+  const double gauge = p0 + grad.dot(centroid) - 7.5;
+  EXPECT_TRUE(report_at_most("open face, linear p - p_ref", "rel. force error",
+                             (t.force + gauge * area * Vec3::UnitX()).norm() / (std::abs(gauge) * area),
+                             1e-12));
+  EXPECT_THROW(loads.set_reference_pressure(std::nan("")), fsi::InputError);
 }
 
 TEST(SurfaceLoads, CoefficientsFromHandValues) {
