@@ -6,7 +6,9 @@
 
 #include <algorithm>
 
-#include "fluid/block_tridiagonal.hpp"
+#include <fmt/format.h>
+
+#include "core/error.hpp"
 
 namespace fsi::fluid {
 
@@ -68,127 +70,232 @@ void AdiSolver::update(const FlowField& q, const FlowField& r, const std::vector
   for (int b = 0; b < residual_.grid().block_count(); ++b) dq.block(b) = x_[static_cast<std::size_t>(b)];
 }
 
-void AdiSolver::sweep(const FlowField& q, const FlowField& r, const std::vector<Field>& dt,
-                      double time_coefficient, double ur_floor) {
-  const auto& grid = residual_.grid();
+AdiSolver::LineWork::LineWork(int n)
+    : lower(static_cast<std::size_t>(n)),
+      diag(static_cast<std::size_t>(n)),
+      upper(static_cast<std::size_t>(n)),
+      rhs(static_cast<std::size_t>(n)),
+      jac(static_cast<std::size_t>(n + 1)) {}
+
+// D = VΓ/Δτ (seed eq. 1: preconditioned pseudo-time term) + a₂V/Δt ∂W/∂Q (dual time:
+// the derivative of the physical-time term a₂V^{n+1}W/Δt of R*).
+void AdiSolver::build_diagonal(int b, const FlowField& q, const std::vector<Field>& dt,
+                               double time_coefficient, double ur_floor) {
+  const auto& blk = residual_.grid().block(b);
+  const auto& lay = blk.layout();
+  const auto& gas = residual_.gas();
+  const Field& qb = q.block(b);
+  const Field& ur = residual_.reference_velocity()[static_cast<std::size_t>(b)];
+  double* db = d_[static_cast<std::size_t>(b)].data();
+  const auto n = lay.counts();
+  ParallelErrors errors;
+#pragma omp parallel for collapse(2) schedule(static) if (parallel_worthwhile(lay))
+  for (int k = 0; k < n[2]; ++k)
+    for (int j = 0; j < n[1]; ++j)
+      errors.run([&] {
+        for (int i = 0; i < n[0]; ++i) {
+          const std::ptrdiff_t c = lay.index(i, j, k);
+          const double v = blk.volumes()[static_cast<std::size_t>(c)];
+          auto dc = Eigen::Map<Mat5>(db + 25 * c);
+          const Vec5 qc = cell_q(qb, c);
+          dc = (v / dt[static_cast<std::size_t>(b)].cell(c)[0]) *
+               preconditioning_matrix(qc, pseudo_time_reference_velocity(ur.cell(c)[0], ur_floor, qc, gas),
+                                      gas);
+          if (time_coefficient > 0.0) dc += (time_coefficient * v) * conservative_jacobian(qc, gas);
+        }
+      });
+  errors.rethrow();  // preconditioning_matrix refuses a non-finite or non-positive U_r
+}
+
+std::ptrdiff_t AdiSolver::assemble_line(int b, int d, int b1, int b2, const FlowField& q, LineWork& w) const {
+  const auto& blk = residual_.grid().block(b);
+  const auto& lay = blk.layout();
   const auto& gas = residual_.gas();
   const auto& ropt = residual_.options().roe;
   const bool visc = residual_.viscous();
   const double mu43 = 4.0 / 3.0 * gas.viscosity, kc = gas.conductivity();
-  for (int b = 0; b < grid.block_count(); ++b) {
-    const auto& blk = grid.block(b);
-    const auto& lay = blk.layout();
-    const Field& qb = q.block(b);
-    const Field& ur = residual_.reference_velocity()[static_cast<std::size_t>(b)];
-    Field& xb = x_[static_cast<std::size_t>(b)];
-    double* db = d_[static_cast<std::size_t>(b)].data();
-    const auto n = lay.counts();
-    // D = VΓ/Δτ (seed eq. 1: preconditioned pseudo-time term) + a₂V/Δt ∂W/∂Q (dual
-    // time: the derivative of the physical-time term a₂V^{n+1}W/Δt of R*), X = −R.
-    ParallelErrors diag_errors;
-#pragma omp parallel for collapse(2) schedule(static) if (parallel_worthwhile(lay))
-    for (int k = 0; k < n[2]; ++k)
-      for (int j = 0; j < n[1]; ++j)
-        diag_errors.run([&] {
-          for (int i = 0; i < n[0]; ++i) {
-            const std::ptrdiff_t c = lay.index(i, j, k);
-            const double v = blk.volumes()[static_cast<std::size_t>(c)];
-            auto dc = Eigen::Map<Mat5>(db + 25 * c);
-            const Vec5 qc = cell_q(qb, c);
-            dc = (v / dt[static_cast<std::size_t>(b)].cell(c)[0]) *
-                 preconditioning_matrix(qc, pseudo_time_reference_velocity(ur.cell(c)[0], ur_floor, qc, gas),
-                                        gas);
-            if (time_coefficient > 0.0) dc += (time_coefficient * v) * conservative_jacobian(qc, gas);
-            cell_q(xb, c) = -cell_q(r.block(b), c);
-          }
-        });
-    diag_errors.rethrow();  // preconditioning_matrix refuses a non-finite or non-positive U_r
-    for (int d = 0; d < 3; ++d) {
-      const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
-      const std::ptrdiff_t s = lay.stride(d);
-      const int nl = n[static_cast<std::size_t>(d)];
-      const auto& sv = blk.face_vectors(d);
-      const auto tan = tangential_directions(make_face(d, false));
-      const int nt0 = n[static_cast<std::size_t>(tan[0])];
-      const auto& pmin =
-          patch_of_[static_cast<std::size_t>(b)][static_cast<std::size_t>(make_face(d, false))];
-      const auto& pmax = patch_of_[static_cast<std::size_t>(b)][static_cast<std::size_t>(make_face(d, true))];
-      ParallelErrors errors;
-#pragma omp parallel if (parallel_worthwhile(lay))
-      {
-        std::vector<Block5> lower(static_cast<std::size_t>(nl)), diag(static_cast<std::size_t>(nl)),
-            upper(static_cast<std::size_t>(nl));
-        std::vector<Vec5> rhs(static_cast<std::size_t>(nl));
-        std::vector<RoeJacobians> jac(static_cast<std::size_t>(nl + 1));
-#pragma omp for collapse(2) schedule(static)
-        for (int b2 = 0; b2 < n[static_cast<std::size_t>(t2)]; ++b2)
-          for (int b1 = 0; b1 < n[static_cast<std::size_t>(t1)]; ++b1) {
-            errors.run([&] {
-              std::array<int, 3> ijk{};
-              ijk[static_cast<std::size_t>(t1)] = b1;
-              ijk[static_cast<std::size_t>(t2)] = b2;
-              ijk[static_cast<std::size_t>(d)] = 0;
-              const std::ptrdiff_t c0 = lay.index(ijk);
-              // first-order face Jacobians along the line (faces 0..nl)
-              for (int m = 0; m <= nl; ++m) {
-                const std::ptrdiff_t c = c0 + m * s;
-                const Vec3& area = sv[static_cast<std::size_t>(c)];
-                auto& J = jac[static_cast<std::size_t>(m)];
-                if (!(area.squaredNorm() > 0.0)) {
-                  J.left.setZero();
-                  J.right.setZero();
-                  continue;
-                }
-                const double urf = residual_.face_reference_velocity(b, c - s, c);
-                J = roe_flux_jacobians(cell_q(qb, c - s), cell_q(qb, c), area, urf, gas, ropt,
-                                       residual_.face_speed(b, d, c));
-                if (visc) {
-                  const double vf = 0.5 * (blk.volumes()[static_cast<std::size_t>(c - s)] +
-                                           blk.volumes()[static_cast<std::size_t>(c)]);
-                  const double g = area.squaredNorm() / vf;
-                  Vec5 dv;
-                  dv << 0.0, mu43 * g, mu43 * g, mu43 * g, kc * g;
-                  J.left.diagonal() += dv;
-                  J.right.diagonal() -= dv;
-                }
-              }
-              for (int m = 0; m < nl; ++m) {
-                const std::ptrdiff_t c = c0 + m * s;
-                const auto& jl = jac[static_cast<std::size_t>(m)];
-                const auto& jh = jac[static_cast<std::size_t>(m + 1)];
-                const auto D = Eigen::Map<const Mat5>(db + 25 * c);
-                diag[static_cast<std::size_t>(m)] = D + jh.left - jl.right;
-                lower[static_cast<std::size_t>(m)] = -jl.left;
-                upper[static_cast<std::size_t>(m)] = jh.right;
-                rhs[static_cast<std::size_t>(m)] = d == 0 ? Vec5(cell_q(xb, c)) : Vec5(D * cell_q(xb, c));
-              }
-              // boundary faces: fold ∂Q_ghost/∂Q_interior into the diagonal
-              const int tidx0 = ijk[static_cast<std::size_t>(tan[0])],
-                        tidx1 = ijk[static_cast<std::size_t>(tan[1])];
-              const std::size_t pidx = static_cast<std::size_t>(tidx0 + nt0 * tidx1);
-              if (const int p = pmin[pidx]; p >= 0) {
-                const Vec3& a = sv[static_cast<std::size_t>(c0)];
-                if (a.squaredNorm() > 0.0)
-                  diag[0] += lower[0] * bcs_.ghost_jacobian(p, cell_q(qb, c0), -a.normalized(),
-                                                            -residual_.face_speed(b, d, c0));
-              }
-              if (const int p = pmax[pidx]; p >= 0) {
-                const std::ptrdiff_t cl = c0 + (nl - 1) * s;
-                const Vec3& a = sv[static_cast<std::size_t>(cl + s)];
-                if (a.squaredNorm() > 0.0)
-                  diag[static_cast<std::size_t>(nl - 1)] +=
-                      upper[static_cast<std::size_t>(nl - 1)] *
-                      bcs_.ghost_jacobian(p, cell_q(qb, cl), a.normalized(),
-                                          residual_.face_speed(b, d, cl + s));
-              }
-              solve_block_tridiagonal(lower, diag, upper, rhs);
-              for (int m = 0; m < nl; ++m) cell_q(xb, c0 + m * s) = rhs[static_cast<std::size_t>(m)];
-            });
-          }
-      }
-      errors.rethrow();  // a singular line pivot reaches solve_steady (last good state kept)
+  const Field& qb = q.block(b);
+  const double* db = d_[static_cast<std::size_t>(b)].data();
+  const auto n = lay.counts();
+  const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
+  const std::ptrdiff_t s = lay.stride(d);
+  const int nl = n[static_cast<std::size_t>(d)];
+  const auto& sv = blk.face_vectors(d);
+  const auto tan = tangential_directions(make_face(d, false));
+  std::array<int, 3> ijk{};
+  ijk[static_cast<std::size_t>(t1)] = b1;
+  ijk[static_cast<std::size_t>(t2)] = b2;
+  const std::ptrdiff_t c0 = lay.index(ijk);
+  // first-order face Jacobians along the line (faces 0..nl)
+  for (int m = 0; m <= nl; ++m) {
+    const std::ptrdiff_t c = c0 + m * s;
+    const Vec3& area = sv[static_cast<std::size_t>(c)];
+    auto& J = w.jac[static_cast<std::size_t>(m)];
+    if (!(area.squaredNorm() > 0.0)) {
+      J.left.setZero();
+      J.right.setZero();
+      continue;
+    }
+    const double urf = residual_.face_reference_velocity(b, c - s, c);
+    J = roe_flux_jacobians(cell_q(qb, c - s), cell_q(qb, c), area, urf, gas, ropt,
+                           residual_.face_speed(b, d, c));
+    if (visc) {
+      const double vf =
+          0.5 * (blk.volumes()[static_cast<std::size_t>(c - s)] + blk.volumes()[static_cast<std::size_t>(c)]);
+      const double g = area.squaredNorm() / vf;
+      Vec5 dv;
+      dv << 0.0, mu43 * g, mu43 * g, mu43 * g, kc * g;
+      J.left.diagonal() += dv;
+      J.right.diagonal() -= dv;
     }
   }
+  for (int m = 0; m < nl; ++m) {
+    const std::ptrdiff_t c = c0 + m * s;
+    const auto& jl = w.jac[static_cast<std::size_t>(m)];
+    const auto& jh = w.jac[static_cast<std::size_t>(m + 1)];
+    w.diag[static_cast<std::size_t>(m)] = Eigen::Map<const Mat5>(db + 25 * c) + jh.left - jl.right;
+    w.lower[static_cast<std::size_t>(m)] = -jl.left;
+    w.upper[static_cast<std::size_t>(m)] = jh.right;
+  }
+  // boundary faces: fold ∂Q_ghost/∂Q_interior into the diagonal
+  const std::size_t pidx =
+      static_cast<std::size_t>(ijk[static_cast<std::size_t>(tan[0])] +
+                               n[static_cast<std::size_t>(tan[0])] * ijk[static_cast<std::size_t>(tan[1])]);
+  const auto& patches = patch_of_[static_cast<std::size_t>(b)];
+  if (const int p = patches[static_cast<std::size_t>(make_face(d, false))][pidx]; p >= 0) {
+    const Vec3& a = sv[static_cast<std::size_t>(c0)];
+    if (a.squaredNorm() > 0.0)
+      w.diag[0] += w.lower[0] *
+                   bcs_.ghost_jacobian(p, cell_q(qb, c0), -a.normalized(), -residual_.face_speed(b, d, c0));
+  }
+  if (const int p = patches[static_cast<std::size_t>(make_face(d, true))][pidx]; p >= 0) {
+    const std::ptrdiff_t cl = c0 + (nl - 1) * s;
+    const Vec3& a = sv[static_cast<std::size_t>(cl + s)];
+    if (a.squaredNorm() > 0.0)
+      w.diag[static_cast<std::size_t>(nl - 1)] +=
+          w.upper[static_cast<std::size_t>(nl - 1)] *
+          bcs_.ghost_jacobian(p, cell_q(qb, cl), a.normalized(), residual_.face_speed(b, d, cl + s));
+  }
+  return c0;
+}
+
+namespace {
+
+// Line (b1, b2) of direction d: b1, b2 along the directions (d + 1) % 3, (d + 2) % 3.
+std::array<int, 2> line_counts(const BlockLayout& lay, int d) {
+  return {lay.n((d + 1) % 3), lay.n((d + 2) % 3)};
+}
+
+// Offset of line (b1, b2)'s first row in the factors of its direction.
+std::size_t line_offset(const BlockLayout& lay, int d, int b1, int b2) {
+  const auto n = line_counts(lay, d);
+  return (static_cast<std::size_t>(b2) * static_cast<std::size_t>(n[0]) + static_cast<std::size_t>(b1)) *
+         static_cast<std::size_t>(lay.n(d));
+}
+
+// Right-hand side of the factor along d from the previous factor's result x: −R for
+// the first factor (x holds it), D x for the others.
+void gather_line(const Field& x, const double* d_blocks, int d, std::ptrdiff_t c0, std::ptrdiff_t s, int nl,
+                 std::vector<Vec5>& rhs) {
+  for (int m = 0; m < nl; ++m) {
+    const std::ptrdiff_t c = c0 + m * s;
+    rhs[static_cast<std::size_t>(m)] =
+        d == 0 ? Vec5(cell_q(x, c)) : Vec5(Eigen::Map<const Mat5>(d_blocks + 25 * c) * cell_q(x, c));
+  }
+}
+
+void scatter_line(const std::vector<Vec5>& rhs, std::ptrdiff_t c0, std::ptrdiff_t s, int nl, Field& x) {
+  for (int m = 0; m < nl; ++m) cell_q(x, c0 + m * s) = rhs[static_cast<std::size_t>(m)];
+}
+
+}  // namespace
+
+template <class Body>
+void AdiSolver::for_each_line(const BlockLayout& lay, int d, Body&& body) const {
+  const auto n = line_counts(lay, d);
+  ParallelErrors errors;
+#pragma omp parallel if (parallel_worthwhile(lay))
+  {
+    LineWork w(lay.n(d));
+#pragma omp for collapse(2) schedule(static)
+    for (int b2 = 0; b2 < n[1]; ++b2)
+      for (int b1 = 0; b1 < n[0]; ++b1) errors.run([&] { body(w, b1, b2); });
+  }
+  errors.rethrow();  // e.g. a singular line pivot: reach the solver, not std::terminate
+}
+
+// The three factors in turn: (D + L_i) X₁ = −R, (D + L_j) X₂ = D X₁, (D + L_k) ΔQ = D X₂.
+void AdiSolver::sweep(const FlowField& q, const FlowField& r, const std::vector<Field>& dt,
+                      double time_coefficient, double ur_floor) {
+  const auto& grid = residual_.grid();
+  for (int b = 0; b < grid.block_count(); ++b) {
+    const auto& lay = grid.block(b).layout();
+    build_diagonal(b, q, dt, time_coefficient, ur_floor);
+    Field& xb = x_[static_cast<std::size_t>(b)];
+    xb = r.block(b);  // X = −R (same layout: no reallocation)
+    for (double& v : xb.values()) v = -v;
+    const double* db = d_[static_cast<std::size_t>(b)].data();
+    for (int d = 0; d < 3; ++d)
+      for_each_line(lay, d, [&](LineWork& w, int b1, int b2) {
+        const std::ptrdiff_t c0 = assemble_line(b, d, b1, b2, q, w);
+        gather_line(xb, db, d, c0, lay.stride(d), lay.n(d), w.rhs);
+        solve_block_tridiagonal(w.lower, w.diag, w.upper, w.rhs);
+        scatter_line(w.rhs, c0, lay.stride(d), lay.n(d), xb);
+      });
+  }
+}
+
+void AdiSolver::factor(const FlowField& q, const std::vector<Field>& dt, double time_coefficient,
+                       double ur_floor) {
+  const auto& grid = residual_.grid();
+  factors_.resize(static_cast<std::size_t>(grid.block_count()));
+  for (int b = 0; b < grid.block_count(); ++b) {
+    const auto& lay = grid.block(b).layout();
+    build_diagonal(b, q, dt, time_coefficient, ur_floor);
+    for (int d = 0; d < 3; ++d) {
+      auto& rows = factors_[static_cast<std::size_t>(b)][static_cast<std::size_t>(d)];
+      rows.resize(static_cast<std::size_t>(lay.cell_count()));
+      for_each_line(lay, d, [&](LineWork& w, int b1, int b2) {
+        assemble_line(b, d, b1, b2, q, w);
+        factor_block_tridiagonal(w.lower, w.diag, w.upper,
+                                 std::span<FactoredRow>(rows).subspan(line_offset(lay, d, b1, b2),
+                                                                      static_cast<std::size_t>(lay.n(d))));
+      });
+    }
+  }
+}
+
+void AdiSolver::apply_factored(const FlowField& r, FlowField& dq) {
+  const auto& grid = residual_.grid();
+  if (factors_.size() != static_cast<std::size_t>(grid.block_count()))
+    throw InputError("AdiSolver::apply_factored: factor() was not called");
+  for (int b = 0; b < grid.block_count(); ++b) {
+    const auto& lay = grid.block(b).layout();
+    Field& xb = x_[static_cast<std::size_t>(b)];
+    xb = r.block(b);  // X = −R (same layout: no reallocation)
+    for (double& v : xb.values()) v = -v;
+    const double* db = d_[static_cast<std::size_t>(b)].data();
+    for (int d = 0; d < 3; ++d) {
+      const auto& rows = factors_[static_cast<std::size_t>(b)][static_cast<std::size_t>(d)];
+      for_each_line(lay, d, [&](LineWork& w, int b1, int b2) {
+        std::array<int, 3> ijk{};
+        ijk[static_cast<std::size_t>((d + 1) % 3)] = b1;
+        ijk[static_cast<std::size_t>((d + 2) % 3)] = b2;
+        const std::ptrdiff_t c0 = lay.index(ijk);
+        gather_line(xb, db, d, c0, lay.stride(d), lay.n(d), w.rhs);
+        solve_factored_block_tridiagonal(std::span<const FactoredRow>(rows).subspan(
+                                             line_offset(lay, d, b1, b2), static_cast<std::size_t>(lay.n(d))),
+                                         w.rhs);
+        scatter_line(w.rhs, c0, lay.stride(d), lay.n(d), xb);
+      });
+    }
+    dq.block(b) = xb;
+  }
+}
+
+void AdiSolver::release_factors() {
+  factors_.clear();
+  factors_.shrink_to_fit();
 }
 
 }  // namespace fsi::fluid

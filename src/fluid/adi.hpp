@@ -15,8 +15,10 @@
 
 #include <vector>
 
+#include "fluid/block_tridiagonal.hpp"
 #include "fluid/boundary_conditions.hpp"
 #include "fluid/residual.hpp"
+#include "fluid/roe.hpp"
 
 namespace fsi::fluid {
 
@@ -41,7 +43,37 @@ class AdiSolver {
   void update(const FlowField& q, const FlowField& r, const std::vector<Field>& dt, double time_coefficient,
               double ur_floor, FlowField& dq);
 
+  /// Factors the operator of update() at q once (D and the block Thomas factors of
+  /// every line, fluid/block_tridiagonal.hpp) for many apply_factored() calls: the
+  /// Newton-Krylov preconditioner is the same map for every GMRES product of a Newton
+  /// step, and rebuilding its flux Jacobians and pivots per product was about half of
+  /// the inner solve's time. Holds 3 × 75 + 25 doubles per cell (≈ 2 kB) while alive.
+  /// The face Jacobians use the residual's U_r and face speeds as they are now.
+  void factor(const FlowField& q, const std::vector<Field>& dt, double time_coefficient, double ur_floor);
+  /// ΔQ of update() at the factored state for the residual r, into dq (real cells).
+  /// Matrix-vector products only; InputError if factor() was not called.
+  void apply_factored(const FlowField& r, FlowField& dq);
+  /// Frees the factors of factor().
+  void release_factors();
+
  private:
+  // Per-thread storage of one grid line.
+  struct LineWork {
+    std::vector<Block5> lower, diag, upper;
+    std::vector<Vec5> rhs;
+    std::vector<RoeJacobians> jac;
+    explicit LineWork(int n);
+  };
+  // D = VΓ/Δτ (+ a₂V/Δt ∂W/∂Q) of every real cell of block b into d_[b].
+  void build_diagonal(int b, const FlowField& q, const std::vector<Field>& dt, double time_coefficient,
+                      double ur_floor);
+  // The blocks of line (b1, b2) along direction d of block b (boundary ghost Jacobians
+  // folded into the end pivots); returns the line's first cell.
+  std::ptrdiff_t assemble_line(int b, int d, int b1, int b2, const FlowField& q, LineWork& w) const;
+  // body(LineWork&, b1, b2) for every line of direction d, OpenMP-parallel over lines
+  // (one LineWork per thread), exceptions carried out of the parallel region.
+  template <class Body>
+  void for_each_line(const BlockLayout& lay, int d, Body&& body) const;
   // ΔQ into x_.
   void sweep(const FlowField& q, const FlowField& r, const std::vector<Field>& dt, double time_coefficient,
              double ur_floor);
@@ -52,6 +84,8 @@ class AdiSolver {
   std::vector<std::array<std::vector<int>, 6>> patch_of_;
   std::vector<Field> x_;                // sweep results (5 per cell)
   std::vector<std::vector<double>> d_;  // D = VΓ/Δτ per cell (25 doubles, column-major)
+  // factor(): [block][direction] rows of all lines, line (b1, b2) at (b2 n_t1 + b1) n_d
+  std::vector<std::array<std::vector<FactoredRow>, 3>> factors_;
 };
 
 }  // namespace fsi::fluid

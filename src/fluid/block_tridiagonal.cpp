@@ -77,4 +77,41 @@ void solve_block_tridiagonal(std::span<const Block5> lower, std::span<Block5> di
   for (std::size_t i = n - 1; i-- > 0;) rhs[i].noalias() -= upper[i] * rhs[i + 1];
 }
 
+// The same recurrences as solve_block_tridiagonal, with the pivot inverted explicitly
+// (eliminate() applied to the identity: the same partial pivoting and singularity
+// test) so that every later right-hand side costs matrix-vector products only.
+void factor_block_tridiagonal(std::span<const Block5> lower, std::span<const Block5> diag,
+                              std::span<const Block5> upper, std::span<FactoredRow> rows) {
+  const std::size_t n = rows.size();
+  if (lower.size() != n || diag.size() != n || upper.size() != n)
+    throw InputError(
+        fmt::format("factor_block_tridiagonal: {} lower, {} diagonal, {} upper blocks for {} rows",
+                    lower.size(), diag.size(), upper.size(), n));
+  Vec5 unused = Vec5::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    FactoredRow& row = rows[i];
+    row.lower = lower[i];
+    Block5 pivot = diag[i];
+    if (i > 0) pivot.noalias() -= lower[i] * rows[i - 1].reduced_upper;
+    row.inverse_pivot.setIdentity();
+    eliminate(pivot, &row.inverse_pivot, unused, i);
+    if (i + 1 < n)
+      row.reduced_upper.noalias() = row.inverse_pivot * upper[i];
+    else
+      row.reduced_upper.setZero();
+  }
+}
+
+void solve_factored_block_tridiagonal(std::span<const FactoredRow> rows, std::span<Vec5> rhs) {
+  const std::size_t n = rhs.size();
+  if (n == 0) return;
+  Vec5 t;
+  for (std::size_t i = 0; i < n; ++i) {
+    t = rhs[i];
+    if (i > 0) t.noalias() -= rows[i].lower * rhs[i - 1];
+    rhs[i].noalias() = rows[i].inverse_pivot * t;
+  }
+  for (std::size_t i = n - 1; i-- > 0;) rhs[i].noalias() -= rows[i].reduced_upper * rhs[i + 1];
+}
+
 }  // namespace fsi::fluid

@@ -20,4 +20,23 @@ using Vec5 = Eigen::Matrix<double, 5, 1>;
 void solve_block_tridiagonal(std::span<const Block5> lower, std::span<Block5> diag, std::span<Block5> upper,
                              std::span<Vec5> rhs);
 
+/// One row of a factored line (the block Thomas algorithm split into a factorisation
+/// and a substitution, for many right-hand sides with the same matrix): the lower
+/// block A_i, the inverse pivot P_i⁻¹ = (B_i − A_i C'_{i−1})⁻¹ and C'_i = P_i⁻¹ C_i.
+struct FactoredRow {
+  Block5 lower;
+  Block5 inverse_pivot;
+  Block5 reduced_upper;
+};
+
+/// Factors the system of solve_block_tridiagonal (same conventions, same pivot checks
+/// and NumericalError) into rows (length n). Inputs are not changed.
+void factor_block_tridiagonal(std::span<const Block5> lower, std::span<const Block5> diag,
+                              std::span<const Block5> upper, std::span<FactoredRow> rows);
+
+/// x of the factored system (forward y_i = P_i⁻¹(r_i − A_i y_{i−1}), back
+/// x_i = y_i − C'_i x_{i+1}); rhs holds x on return. Three 5×5 matrix-vector products
+/// per row, no division: it cannot fail.
+void solve_factored_block_tridiagonal(std::span<const FactoredRow> rows, std::span<Vec5> rhs);
+
 }  // namespace fsi::fluid

@@ -342,7 +342,9 @@ Vec5 DualTimeSolver::rounding_floor(double time_coefficient) const {
 
 // One inexact Newton step on R*(Q) = 0 (Knoll & Keyes 2004): J ΔQ = −R*, J = ∂R*/∂Q
 // by forward differences of R*, solved by GMRES left-preconditioned with the AF-ADI
-// sweep P⁻¹ (the map r ↦ ΔQ of adi.hpp at the current state, r = −x: P⁻¹x ≈ J⁻¹x).
+// sweep P⁻¹ (the map r ↦ ΔQ of adi.hpp at the current state, r = −x: P⁻¹x ≈ J⁻¹x;
+// before the factors were kept, each product rebuilt it at the U_r the last perturbed
+// residual had left, a slightly different map per product).
 // Unknowns are scaled per variable by D = RMS of the first preconditioned update
 // P⁻¹(−R*), so that p, u and T increments of very different sizes (p ~ 1/(γM²), its
 // changes ~ ρu²) weigh alike in GMRES's norm; GMRES solves (P⁻¹ J D) y = P⁻¹(−R*) and
@@ -358,9 +360,13 @@ int DualTimeSolver::newton_krylov_update(double time_coefficient, double ur_floo
   pack_real_cells(grid_, q_, x0);
   pack_real_cells(grid_, r_, r0);
   KrylovVector z;
+  // The preconditioner is one map for the whole Newton step (the ADI operator at q_,
+  // with the residual's U_r and face speeds of R*(q_), just evaluated): factored once
+  // here, each GMRES product then costs substitutions only (AdiSolver::factor).
+  adi_.factor(q_, dtau_, time_coefficient, ur_floor);
   auto precondition = [&](const KrylovVector& v, KrylovVector& out) {
     unpack_real_cells(grid_, -v, rp_);
-    adi_.update(q_, rp_, dtau_, time_coefficient, ur_floor, dq_);
+    adi_.apply_factored(rp_, dq_);
     pack_real_cells(grid_, dq_, out);
   };
   precondition(-r0, z);

@@ -13,6 +13,7 @@
 #include <limits>
 #include <random>
 
+#include "core/error.hpp"
 #include "fluid/adi.hpp"
 #include "fluid/grid_generators.hpp"
 #include "fluid/local_time_step.hpp"
@@ -222,6 +223,22 @@ TEST(Adi, OneStepSolvesTheFactoredOperatorExactly) {
     EXPECT_TRUE(
         fsi::testing::report_at_most("ADI step vs exact factored solve", "max relative error", err, 1e-9))
         << "time coefficient " << time_coefficient;
+    // Factored once, applied twice (the Newton-Krylov preconditioner): the same map with
+    // no cancellation against q (dense LU of condition ~1e3: ~1e-13), and the second
+    // application of the same r repeats the first bit for bit.
+    AdiSolver frozen(res, bcs);
+    frozen.factor(q, dtau, time_coefficient, 0.0);
+    FlowField dq = q, dq2 = q;
+    frozen.apply_factored(r, dq);
+    frozen.apply_factored(r, dq2);
+    const VecX got_f = gather(t.grid, dq);
+    const double err_f = (got_f - expected).cwiseAbs().maxCoeff() / expected.cwiseAbs().maxCoeff();
+    EXPECT_TRUE(fsi::testing::report_at_most("factored ADI apply vs exact factored solve",
+                                             "max relative error", err_f, 1e-11))
+        << "time coefficient " << time_coefficient;
+    EXPECT_TRUE(got_f == gather(t.grid, dq2));
+    frozen.release_factors();
+    EXPECT_THROW(frozen.apply_factored(r, dq), fsi::InputError);
   }
 }
 

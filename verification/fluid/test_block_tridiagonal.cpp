@@ -71,6 +71,45 @@ TEST(BlockTridiagonal, MatchesDenseSolve) {
       fsi::testing::report_at_most("block tridiagonal vs dense LU", "max rel. difference", worst, 1e-13));
 }
 
+// Factor once, solve many: each right-hand side against the dense LU solve of the same
+// system, and the factors unchanged by a solve (the second solve of the first
+// right-hand side repeats the first bit for bit).
+TEST(BlockTridiagonal, FactoredSolveMatchesDenseSolveForManyRightHandSides) {
+  double worst = 0;
+  for (std::size_t n : {1u, 2u, 3u, 17u, 64u}) {
+    const System s = random_system(n, 29 + n);
+    Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(5 * n, 5 * n);
+    for (std::size_t i = 0; i < n; ++i) {
+      dense.block<5, 5>(5 * i, 5 * i) = s.b[i];
+      if (i > 0) dense.block<5, 5>(5 * i, 5 * (i - 1)) = s.a[i];
+      if (i + 1 < n) dense.block<5, 5>(5 * i, 5 * (i + 1)) = s.c[i];
+    }
+    const auto lu = dense.partialPivLu();
+    std::vector<fsi::fluid::FactoredRow> rows(n);
+    fsi::fluid::factor_block_tridiagonal(s.a, s.b, s.c, rows);
+    std::vector<Vec5> first;
+    for (unsigned k = 0; k < 4; ++k) {
+      const System other = random_system(n, 100 * k + n);  // its r: another right-hand side
+      std::vector<Vec5> x = other.r;
+      fsi::fluid::solve_factored_block_tridiagonal(rows, x);
+      Eigen::VectorXd rhs(5 * n);
+      for (std::size_t i = 0; i < n; ++i) rhs.segment<5>(5 * i) = other.r[i];
+      const Eigen::VectorXd xd = lu.solve(rhs);
+      for (std::size_t i = 0; i < n; ++i)
+        worst =
+            std::max(worst, (x[i] - xd.segment<5>(5 * i)).cwiseAbs().maxCoeff() / xd.cwiseAbs().maxCoeff());
+      if (k == 0) first = x;
+    }
+    std::vector<Vec5> again = random_system(n, n).r;
+    fsi::fluid::solve_factored_block_tridiagonal(rows, again);
+    for (std::size_t i = 0; i < n; ++i) EXPECT_TRUE(again[i] == first[i]) << "row " << i;
+  }
+  // As for the one-shot solve (backward stable, condition number O(10)); the explicit
+  // pivot inverse adds one more rounding per row: 1e-13.
+  EXPECT_TRUE(fsi::testing::report_at_most("factored block tridiagonal vs dense LU", "max rel. difference",
+                                           worst, 1e-13));
+}
+
 TEST(BlockTridiagonal, SingularPivotNamesPosition) {
   System s = random_system(5, 3);
   s.b[0] = Block5::Identity();
@@ -80,6 +119,13 @@ TEST(BlockTridiagonal, SingularPivotNamesPosition) {
   try {
     fsi::fluid::solve_block_tridiagonal(s.a, s.b, s.c, s.r);
     FAIL() << "singular pivot not detected";
+  } catch (const fsi::NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("pivot block 1"), std::string::npos) << e.what();
+  }
+  std::vector<fsi::fluid::FactoredRow> rows(5);
+  try {
+    fsi::fluid::factor_block_tridiagonal(s.a, s.b, s.c, rows);
+    FAIL() << "singular pivot not detected by the factorisation";
   } catch (const fsi::NumericalError& e) {
     EXPECT_NE(std::string(e.what()).find("pivot block 1"), std::string::npos) << e.what();
   }
