@@ -137,6 +137,18 @@ PreconditionedEigensystem preconditioned_eigensystem(const Vec5& q, const Vec3& 
   return e;
 }
 
+Vec5 apply_preconditioning_matrix(const Vec5& q, double ur, const IdealGas& gas, const Vec5& v) {
+  check_ur(ur, "apply_preconditioning_matrix");
+  const double rho = density(q, gas);
+  const double rho_t = -rho / q[kT];  // ideal gas
+  const Vec3 u = velocity(q);
+  const double s = theta(q, ur, gas) * v[kP] + rho_t * v[kT];
+  const Vec3 du = v.segment<3>(kU);
+  Vec5 out;
+  out << s, s * u + rho * du, total_enthalpy(q, gas) * s - v[kP] + rho * (gas.cp() * v[kT] + u.dot(du));
+  return out;
+}
+
 // Harten (1983), J. Comput. Phys. 49:357-393, eq. 3.22.
 double harten_abs(double lambda, double delta) {
   const double a = std::abs(lambda);
@@ -144,10 +156,17 @@ double harten_abs(double lambda, double delta) {
   return 0.5 * (lambda * lambda + delta * delta) / delta;
 }
 
-// Dissipation matrix of the preconditioned Roe flux (Weiss & Smith 1995 eq. 24).
-Mat5 preconditioned_dissipation_matrix(const Vec5& q, const Vec3& n, double ur, const IdealGas& gas,
-                                       double entropy_fraction, double face_speed) {
-  check_primitive(q, "preconditioned_dissipation_matrix");
+namespace {
+
+// |Γ⁻¹A| = |V| I + w₊ r₊ l₊ᵀ + w₋ r₋ l₋ᵀ (Weiss & Smith 1995 eq. 24; the acoustic
+// projectors of preconditioned_eigensystem, w± = |λ±| − |V| with Harten's fix).
+struct AbsoluteJacobian {
+  double av, wp, wm;
+  Vec5 rp, rm, lp, lm;
+};
+
+AbsoluteJacobian absolute_jacobian(const Vec5& q, const Vec3& n, double ur, const IdealGas& gas,
+                                   double entropy_fraction, double face_speed) {
   const AcousticSpeeds a = acoustic_speeds(q, n, ur, gas, face_speed);
   const double rho = density(q, gas);
   const double cp = gas.cp();
@@ -156,18 +175,36 @@ Mat5 preconditioned_dissipation_matrix(const Vec5& q, const Vec3& n, double ur, 
   const double alpha = 0.5 * (1.0 - (ur * ur) / (c * c));
   const double cpr = a.c_prime;
   const double delta = entropy_fraction * (std::abs(a.u_prime) + cpr);
-  const double av = std::abs(vn);
-  const double wp = harten_abs(a.u_prime + cpr, delta) - av;
-  const double wm = harten_abs(a.u_prime - cpr, delta) - av;
+  AbsoluteJacobian j;
+  j.av = std::abs(vn);
+  j.wp = harten_abs(a.u_prime + cpr, delta) - j.av;
+  j.wm = harten_abs(a.u_prime - cpr, delta) - j.av;
   const double dp = -alpha * vn + cpr, dm = -alpha * vn - cpr;
+  j.rp << rho * dp, n, dp / cp;
+  j.rm << rho * dm, n, dm / cp;
+  j.lp << 1.0 / (2.0 * rho * cpr), (-dm / (2.0 * cpr)) * n, 0.0;
+  j.lm << -1.0 / (2.0 * rho * cpr), (dp / (2.0 * cpr)) * n, 0.0;
+  return j;
+}
 
-  Vec5 rp, rm, lp, lm;
-  rp << rho * dp, n, dp / cp;
-  rm << rho * dm, n, dm / cp;
-  lp << 1.0 / (2.0 * rho * cpr), (-dm / (2.0 * cpr)) * n, 0.0;
-  lm << -1.0 / (2.0 * rho * cpr), (dp / (2.0 * cpr)) * n, 0.0;
-  Mat5 abs_a = av * Mat5::Identity() + wp * rp * lp.transpose() + wm * rm * lm.transpose();
+}  // namespace
+
+// Dissipation matrix of the preconditioned Roe flux (Weiss & Smith 1995 eq. 24).
+Mat5 preconditioned_dissipation_matrix(const Vec5& q, const Vec3& n, double ur, const IdealGas& gas,
+                                       double entropy_fraction, double face_speed) {
+  check_primitive(q, "preconditioned_dissipation_matrix");
+  const AbsoluteJacobian j = absolute_jacobian(q, n, ur, gas, entropy_fraction, face_speed);
+  const Mat5 abs_a =
+      j.av * Mat5::Identity() + j.wp * j.rp * j.lp.transpose() + j.wm * j.rm * j.lm.transpose();
   return preconditioning_matrix(q, ur, gas) * abs_a;
+}
+
+Vec5 preconditioned_dissipation(const Vec5& q, const Vec3& n, double ur, const IdealGas& gas,
+                                double entropy_fraction, double face_speed, const Vec5& jump) {
+  check_primitive(q, "preconditioned_dissipation");
+  const AbsoluteJacobian j = absolute_jacobian(q, n, ur, gas, entropy_fraction, face_speed);
+  const Vec5 v = j.av * jump + (j.wp * j.lp.dot(jump)) * j.rp + (j.wm * j.lm.dot(jump)) * j.rm;
+  return apply_preconditioning_matrix(q, ur, gas, v);
 }
 
 }  // namespace fsi::fluid

@@ -67,6 +67,8 @@ double theta(const Vec5& q, double ur, const IdealGas& gas);
 
 /// Γ (seed eq. 1; Weiss & Smith 1995 eq. 16).
 Mat5 preconditioning_matrix(const Vec5& q, double ur, const IdealGas& gas);
+/// Γ v without forming Γ (∂W/∂Q with its first column replaced by Θ(1, u, H)).
+Vec5 apply_preconditioning_matrix(const Vec5& q, double ur, const IdealGas& gas, const Vec5& v);
 
 /// u' and c' of the acoustic eigenvalues u' ± c' for V = u·n̂ − w_f.
 struct AcousticSpeeds {
@@ -99,5 +101,10 @@ double harten_abs(double lambda, double delta);
 /// spectral projectors: |Γ⁻¹A| = |V| I + Σ± (|λ±| − |V|) r± l±.
 Mat5 preconditioned_dissipation_matrix(const Vec5& q, const Vec3& unit_normal, double ur, const IdealGas& gas,
                                        double entropy_fraction = 0.0, double face_speed = 0.0);
+/// The same operator applied to a primitive jump δQ in its rank-reduced form,
+/// Γ(|V| δQ + Σ± (|λ±| − |V|) r± (l±·δQ)), without forming a 5×5 matrix: what the Roe
+/// flux needs per face (about a fifth of the matrix's arithmetic).
+Vec5 preconditioned_dissipation(const Vec5& q, const Vec3& unit_normal, double ur, const IdealGas& gas,
+                                double entropy_fraction, double face_speed, const Vec5& jump);
 
 }  // namespace fsi::fluid

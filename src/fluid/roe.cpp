@@ -77,9 +77,10 @@ Vec5 roe_flux(const Vec5& ql, const Vec5& qr, const Vec3& s, double ur, const Id
   const Vec3 n = s / area;
   const double urf = face_reference_velocity(qf, ur, gas, o);
   const Vec5 dw = conservative_from_primitive(qr, gas) - conservative_from_primitive(ql, gas);
-  const Mat5 d = preconditioned_dissipation_matrix(qf, n, urf, gas, o.entropy_fraction, face_speed);
+  const Vec5 d = preconditioned_dissipation(qf, n, urf, gas, o.entropy_fraction, face_speed,
+                                            primitive_jump(qf, dw, gas));
   const Vec5 f = 0.5 * (inviscid_flux(ql, s, gas, face_speed) + inviscid_flux(qr, s, gas, face_speed)) -
-                 (0.5 * area) * (d * primitive_jump(qf, dw, gas));
+                 (0.5 * area) * d;
   if (!f.allFinite()) throw NumericalError("roe_flux: non-finite flux");
   return f;
 }

@@ -135,6 +135,44 @@ TEST(Preconditioner, DissipationMatrixMatchesEigenDecomposition) {
                                            "max scaled error", worst, 1e-8));
 }
 
+// The rank-reduced forms the Roe flux uses against the matrices they replace (the
+// matrix itself is verified above against an independent eigen-decomposition): Γv and
+// Γ|Γ⁻¹A|δQ for random states, normals, jumps, U_r (= c: no preconditioning; and
+// reduced), Harten's fix on and off, and moving faces.
+TEST(Preconditioner, RankReducedDissipationEqualsTheMatrixProduct) {
+  std::mt19937 g(31);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  double worst_g = 0.0, worst_d = 0.0;
+  for (double m : kMachs) {
+    const FreeStream fs = stream(m);
+    for (int t = 0; t < 12; ++t) {
+      const Vec5 q = test::random_state(g, fs);
+      const Vec3 n = test::random_unit(g);
+      const double c = sound_speed(q, fs.gas);
+      const double ur = (t % 3 == 0) ? c : std::max(velocity(q).norm(), 1e-3 * c);
+      const double fix = (t % 2 == 0) ? 0.0 : 0.1, speed = (t % 4 < 2) ? 0.0 : 0.3 * velocity(q).norm();
+      Vec5 jump;
+      for (int k = 0; k < 5; ++k) jump[k] = u(g) * test::primitive_scale(q)[k];
+      // Componentwise against Σ_j |M_ij| |v_j|: the rounding of a 5-term dot product.
+      const auto error = [](const Mat5& mat, const Vec5& v, const Vec5& got) {
+        const Vec5 ref = mat * v, size = mat.cwiseAbs() * v.cwiseAbs();
+        return ((got - ref).cwiseAbs().array() / size.array()).maxCoeff();
+      };
+      worst_g = std::max(worst_g, error(preconditioning_matrix(q, ur, fs.gas), jump,
+                                        apply_preconditioning_matrix(q, ur, fs.gas, jump)));
+      worst_d = std::max(worst_d, error(preconditioned_dissipation_matrix(q, n, ur, fs.gas, fix, speed), jump,
+                                        preconditioned_dissipation(q, n, ur, fs.gas, fix, speed, jump)));
+    }
+  }
+  // Both sides sum the same terms in another order (the matrix form forms Γ|Γ⁻¹A| first):
+  // a few ulps per term, relative to the sum of absolute terms; the dissipation's two
+  // acoustic projectors nearly cancel at M 0.001 (|V| ≪ c'), so allow 1e3 ε there.
+  EXPECT_TRUE(fsi::testing::report_at_most("preconditioner: Gamma v without the matrix",
+                                           "max componentwise error", worst_g, 100 * kEps));
+  EXPECT_TRUE(fsi::testing::report_at_most("preconditioner: rank-reduced Gamma|Gamma^-1 A| dQ",
+                                           "max componentwise error", worst_d, 1000 * kEps));
+}
+
 TEST(Preconditioner, NoPreconditioningWhenUrEqualsC) {
   std::mt19937 g(24);
   double worst_g = 0.0, worst_l = 0.0;
