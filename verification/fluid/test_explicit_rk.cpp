@@ -125,7 +125,7 @@ TEST(ExplicitRk, StagesGiveTheTaylorStabilityPolynomialOnALinearisedSystem) {
     const double a = std::sin(2.1 * x[0] + 0.3) * std::cos(2.9 * x[1]);
     Vec5 d;
     d << s.fs.pressure * a, 0.7 * a, -0.4 * std::cos(1.3 * x[0]), 0.0, 0.5 * std::sin(3.0 * x[1] + x[0]);
-    return eps * d;
+    return Vec5(eps * d);  // a Vec5, not an expression that refers to the local d
   });
   // Powers (−L)^k δ / k!.
   std::vector<FlowField> term{delta};
