@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <complex>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -29,6 +30,7 @@
 #include "io/checkpoint.hpp"
 #include "io/csv_writer.hpp"
 #include "io/vtk_writer.hpp"
+#include "structure/base_excitation.hpp"
 #include "structure/base_motion.hpp"
 #include "structure/harmonic_fit.hpp"
 #include "structure/shell_case_input.hpp"
@@ -139,6 +141,12 @@ void declare_fsi_plunge_case(CaseSchema& s) {
       .range(0, 100000000);
   s.add(real_key("response.periods", "last periods fitted (tip amplitude, phase) and averaged (C_T, C_P)", "",
                  1.0))
+      .positive();
+  s.add(
+       real_key("response.participation",
+                "first-mode participation factor of the wet-frequency estimate from the tip transmissibility "
+                "(uniform cantilever: 1.566; structure/base_excitation.hpp)",
+                "", structure::kUniformCantileverParticipation))
       .positive();
 }
 
@@ -433,14 +441,23 @@ PlungeRunSummary run_one(const CaseFile& c, const PlungeInput& in, const PlungeP
     const auto tipf = structure::first_harmonic(ts, ztip, omega);
     sum.tip_amplitude_ratio = tipf[0] / root[0];
     sum.tip_phase_lag_deg = structure::phase_lag_deg(root[1], tipf[1]);
+    const auto h = std::polar(sum.tip_amplitude_ratio, -sum.tip_phase_lag_deg * std::numbers::pi / 180.0);
+    const structure::ModalEstimate wet = structure::modal_estimate_from_transmissibility(h, in.participation);
+    if (wet.valid) {
+      sum.wet_frequency_hz = p.f / wet.frequency_ratio;
+      sum.wet_damping_ratio = wet.damping_ratio;
+    }
   }
   if (sum.unconverged_steps > 0)
     log::warn("{}: {} of {} steps missed the coupling tolerance in {} sub-iterations", tag,
               sum.unconverged_steps, p.steps, in.coupling.max_subiterations);
   log::info(
-      "{}: mean C_T {:.4f}, C_P {:.4f}, eta {:.3f}; tip amplitude ratio {:.4f}, phase lag {:.2f} deg; "
+      "{}: mean C_T {:.4f}, C_P {:.4f}, eta {:.3f}; tip amplitude ratio {:.4f}, phase lag {:.2f} deg ({}); "
       "{:.2f} sub-iterations per step",
       tag, sum.mean_thrust, sum.mean_power, sum.efficiency, sum.tip_amplitude_ratio, sum.tip_phase_lag_deg,
+      sum.wet_frequency_hz > 0.0 ? fmt::format("wet first bending ~{:.3g} Hz, damping ratio {:.3g}",
+                                               sum.wet_frequency_hz, sum.wet_damping_ratio)
+                                 : std::string("no single-mode fit of the tip response"),
       sum.mean_subiterations);
   return sum;
 }
@@ -456,12 +473,14 @@ std::vector<PlungeRunSummary> run_fsi_plunge_case(const CaseFile& c, io::OutputD
   for (std::size_t i = 0; i < in.plans.size(); ++i)
     all.push_back(run_one(c, in, in.plans[i], sweep ? fmt::format("{}_kG{}", in.name, i + 1) : in.name, model,
                           out, restart));
-  io::CsvWriter csv(out.file(in.name + "_summary.csv"),
-                    {"kG", "frequency_hz", "mean_C_T", "mean_C_P", "efficiency", "tip_amplitude_ratio",
-                     "tip_phase_lag_deg", "mean_subiterations", "unconverged_steps"});
+  io::CsvWriter csv(
+      out.file(in.name + "_summary.csv"),
+      {"kG", "frequency_hz", "mean_C_T", "mean_C_P", "efficiency", "tip_amplitude_ratio", "tip_phase_lag_deg",
+       "wet_frequency_hz_estimate", "wet_damping_ratio_estimate", "mean_subiterations", "unconverged_steps"});
   for (const auto& s : all)
     csv.row({s.kg, s.frequency_hz, s.mean_thrust, s.mean_power, s.efficiency, s.tip_amplitude_ratio,
-             s.tip_phase_lag_deg, s.mean_subiterations, static_cast<double>(s.unconverged_steps)});
+             s.tip_phase_lag_deg, s.wet_frequency_hz, s.wet_damping_ratio, s.mean_subiterations,
+             static_cast<double>(s.unconverged_steps)});
   out.commit();
   return all;
 }

@@ -70,6 +70,10 @@ struct PlungeRunSummary {
   double kg = 0.0, frequency_hz = 0.0;
   double mean_thrust = 0.0, mean_power = 0.0, efficiency = 0.0;  ///< C_T, C_P, η over the fit
   double tip_amplitude_ratio = 0.0, tip_phase_lag_deg = 0.0;
+  /// Wet first-bending frequency and damping ratio estimated from the tip
+  /// transmissibility (structure/base_excitation.hpp; 0 where the single-mode model
+  /// has no solution).
+  double wet_frequency_hz = 0.0, wet_damping_ratio = 0.0;
   double mean_subiterations = 0.0;
   int steps = 0, unconverged_steps = 0;
 };

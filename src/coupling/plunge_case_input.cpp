@@ -74,6 +74,7 @@ PlungeInput read_plunge_input(const CaseFile& c, const structure::ShellModel& mo
     in.plans.push_back(p);
   }
   in.fit_periods = c.real("response.periods");
+  in.participation = c.real("response.participation");
   if (in.fit_periods > periods) c.fail("response.periods", fmt::format("exceeds time.periods = {}", periods));
   in.hht = structure::read_hht_options(c, "shell", model);
   in.dynamics.inertia = structure::read_inertia_options(c);

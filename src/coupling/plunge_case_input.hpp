@@ -46,6 +46,7 @@ struct PlungeInput {
   MeshDeformationOptions deformation;
   InterfaceMapOptions map;
   double fit_periods = 1.0;
+  double participation = 1.566;  ///< response.participation (structure/base_excitation.hpp)
   long vtk_every = 0;
 };
 

@@ -26,6 +26,7 @@ add_library(fsi_structure STATIC
   # the shell as a dynamic problem; shell_dynamic / shell_modal cases
   shell_dynamics.cpp
   shell_time_stepper.cpp
+  base_excitation.cpp
   harmonic_fit.cpp
   dynamic_checkpoint.cpp
   shell_case_input.cpp

@@ -21,6 +21,7 @@
 #include "core/error.hpp"
 #include "coupling/plunge_case.hpp"
 #include "io/checkpoint.hpp"
+#include "structure/base_excitation.hpp"
 #include "support/csv_table.hpp"
 #include "support/plunge_schema.hpp"
 #include "support/report.hpp"
@@ -115,11 +116,7 @@ TEST(PlungeCase, ConvergesWithWaterUnitsAndRestartsBitForBit) {
   std::vector<std::string> h;
   const auto rows = read_csv(full / "wing_history.csv", h);
   ASSERT_EQ(rows.size(), 3u);
-  const auto col = [&](const std::string& name) {
-    const auto it = std::find(h.begin(), h.end(), name);
-    EXPECT_NE(it, h.end()) << name;
-    return static_cast<std::size_t>(it - h.begin());
-  };
+  const auto col = [&](const std::string& name) { return fsi::testing::csv_column(h, name); };
   // C_T = −F_x/q A and C_L = F_z/q A with q = ½ρU² = 45 Pa and A = c s = 0.03 m²
   // (hand values; the fluid's non-dimensional force times ρU²L² on the one side, its
   // coefficient on the other): agreement to the CSV's 17 significant digits.
@@ -141,6 +138,23 @@ TEST(PlungeCase, ConvergesWithWaterUnitsAndRestartsBitForBit) {
     // ½ρU² |C_p| A_root ≤ 3 · 45 Pa · A_root (|C_p| ≤ 3 on a plunging tip), below 0.6 % of that.
     const double spurious = 1000.0 * 0.09 / (1.4 * 0.05 * 0.05) * 0.0822 * 0.01;
     EXPECT_LT(std::abs(r[col("Fy")]), 0.01 * spurious) << "step " << r[col("step")];
+  }
+  // The summary's wet-mode estimate reproduces its own amplitude ratio and phase lag
+  // through the forward single-mode model (units Hz, lag sign), or is 0 where the model
+  // has no solution (3 steps from rest are a transient, not a periodic response).
+  std::vector<std::string> hsum;
+  const auto summary = read_csv(full / "wing_summary.csv", hsum);
+  ASSERT_EQ(summary.size(), 1u);
+  const auto scol = [&](const std::string& name) { return fsi::testing::csv_column(hsum, name); };
+  const auto& srow = summary[0];
+  if (srow[scol("wet_frequency_hz_estimate")] > 0.0) {
+    const auto h = fsi::structure::base_excitation_transmissibility(
+        srow[scol("frequency_hz")] / srow[scol("wet_frequency_hz_estimate")],
+        srow[scol("wet_damping_ratio_estimate")], fsi::structure::kUniformCantileverParticipation);
+    EXPECT_NEAR(std::abs(h), srow[scol("tip_amplitude_ratio")], 1e-9);
+    EXPECT_NEAR(-std::arg(h) * 180.0 / std::numbers::pi, srow[scol("tip_phase_lag_deg")], 1e-7);
+  } else {
+    EXPECT_EQ(srow[scol("wet_damping_ratio_estimate")], 0.0);
   }
   // Restart: 2 steps, then --restart to 3: the same bytes.
   run(case_text(2.0 / 16.0), part);

@@ -32,6 +32,7 @@ fsi_add_test(test_dynamic_case SOURCES test_dynamic_case.cpp LABELS verification
 # Shell time stepping units (the coupling's view), harmonic fit, dynamic checkpoint.
 fsi_add_test(test_shell_time_stepper SOURCES test_shell_time_stepper.cpp LABELS verification TIMEOUT 60 LIBS fsi_structure fsi_io)
 fsi_add_test(test_harmonic_fit SOURCES test_harmonic_fit.cpp LABELS unit TIMEOUT 60 LIBS fsi_structure)
+fsi_add_test(test_base_excitation SOURCES test_base_excitation.cpp LABELS unit TIMEOUT 60 LIBS fsi_structure)
 fsi_add_test(test_dynamic_checkpoint SOURCES test_dynamic_checkpoint.cpp LABELS unit TIMEOUT 60 LIBS fsi_structure fsi_io)
 # Units that had no test of their own (issue 8, item 15).
 fsi_add_test(test_arc_length SOURCES test_arc_length.cpp LABELS verification TIMEOUT 60 LIBS fsi_structure)

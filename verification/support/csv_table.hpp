@@ -1,6 +1,9 @@
 #pragma once
 // Reads a numeric CSV file written by io::CsvWriter (one header line, then rows of
 // numbers), for tests that check a case's output files. Header-only.
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -25,6 +28,14 @@ inline std::vector<std::vector<double>> read_csv(const std::filesystem::path& fi
     rows.push_back(r);
   }
   return rows;
+}
+
+/// Index of the column `name` in a header of read_csv; a failed expectation (and the
+/// header's size, out of range for any row) if there is none.
+inline std::size_t csv_column(const std::vector<std::string>& header, const std::string& name) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  EXPECT_NE(it, header.end()) << "no column '" << name << "'";
+  return static_cast<std::size_t>(it - header.begin());
 }
 
 }  // namespace fsi::testing
