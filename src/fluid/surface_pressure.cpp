@@ -66,7 +66,8 @@ void ChordwisePressure::write_csv(const std::filesystem::path& file, const Surfa
       const WallFace& f = loads.faces().at(i);
       csv.row({static_cast<double>(s), stations_[s].y, f.centre.x(), f.centre.y(), f.centre.z(),
                static_cast<double>(f.patch),
-               pressure_coefficient(loads.tractions().at(i), f.normal, p_inf, q_inf)});
+               pressure_coefficient(loads.tractions().at(i), f.normal, p_inf - loads.reference_pressure(),
+                                    q_inf)});
     }
 }
 

@@ -40,7 +40,8 @@ class ChordwisePressure {
   static double pressure_coefficient(const Vec3& traction, const Vec3& normal, double p_inf, double q_inf);
   /// CSV with columns station, y_station, x, y, z, patch, C_p (one row per face of every
   /// station, patch = the face's patch index in the grid), from `loads`' current faces
-  /// and tractions.
+  /// and tractions; C_p = (p − p∞)/q∞ with the loads' reference pressure added back to
+  /// their (gauge) tractions.
   void write_csv(const std::filesystem::path& file, const SurfaceLoads& loads, double p_inf,
                  double q_inf) const;
 

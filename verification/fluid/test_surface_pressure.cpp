@@ -47,25 +47,31 @@ TEST(ChordwisePressure, LinearPressureStationRowsAndBadStations) {
     for (const WallFace& f : loads.faces())  // nearest row
       EXPECT_GE(std::abs(f.centre.y() - s.y) + 1e-12, std::abs(s.y_row - s.y));
   }
-  // The CSV: one row per face of every station, C_p in the last column.
-  const auto file = std::filesystem::temp_directory_path() / "fsi_test_cp.csv";
-  cp.write_csv(file, loads, p_inf, q_inf);
-  std::ifstream in(file);
-  std::string line;
-  std::getline(in, line);
-  EXPECT_EQ(line, "station,y_station,x,y,z,patch,C_p");
-  std::size_t rows = 0, expected = 0;
-  for (const auto& s : cp.stations()) expected += s.faces.size();
-  while (std::getline(in, line)) {
-    std::stringstream ss(line);
-    std::vector<double> v;
-    for (std::string x; std::getline(ss, x, ',');) v.push_back(std::stod(x));
-    ASSERT_EQ(v.size(), 7u);
-    EXPECT_NEAR(v[6], a + b * v[2] + c * v[4], 1e-11);
-    ++rows;
+  // The CSV: one row per face of every station, C_p in the last column; the same C_p
+  // whatever reference pressure the loads' tractions are taken against (absolute, the
+  // free stream's as in the fluid cases, or another): write_csv adds it back.
+  for (const double p_ref : {0.0, p_inf, 0.7 * p_inf}) {
+    loads.set_reference_pressure(p_ref);
+    loads.from_fields([&](const Vec3& x) { return p_inf + q_inf * (a + b * x.x() + c * x.z()); });
+    const auto file = std::filesystem::temp_directory_path() / "fsi_test_cp.csv";
+    cp.write_csv(file, loads, p_inf, q_inf);
+    std::ifstream in(file);
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(line, "station,y_station,x,y,z,patch,C_p");
+    std::size_t rows = 0, expected = 0;
+    for (const auto& s : cp.stations()) expected += s.faces.size();
+    while (std::getline(in, line)) {
+      std::stringstream ss(line);
+      std::vector<double> v;
+      for (std::string x; std::getline(ss, x, ',');) v.push_back(std::stod(x));
+      ASSERT_EQ(v.size(), 7u);
+      EXPECT_NEAR(v[6], a + b * v[2] + c * v[4], 1e-11) << "reference pressure " << p_ref;
+      ++rows;
+    }
+    EXPECT_EQ(rows, expected);
+    std::filesystem::remove(file);
   }
-  EXPECT_EQ(rows, expected);
-  std::filesystem::remove(file);
   EXPECT_THROW(ChordwisePressure(loads, std::vector<double>{1.5 * spec.semi_span}), InputError);
   EXPECT_THROW(ChordwisePressure(loads, std::vector<double>{}), InputError);
   EXPECT_THROW(ChordwisePressure(loads, std::vector<double>{std::nan("")}), InputError);
