@@ -43,6 +43,18 @@ foreach(case shell/rollup shell/cantilever_shear shell/scordelis_lo shell/pinche
   set_tests_properties(${test_name} PROPERTIES LABELS "cases" TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=2")
 endforeach()
 
+# Every shipped case file, the long ones included, against its schema (`fsi check`): an
+# unknown, mistyped or out-of-range key in any of them fails here, in seconds.
+file(GLOB_RECURSE shipped_cases CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.toml)
+list(SORT shipped_cases)
+add_test(NAME cases_schema COMMAND fsi check ${shipped_cases})
+set_tests_properties(cases_schema PROPERTIES LABELS "cases" TIMEOUT 60)
+# A mistyped key is refused with the file and key named (exit 2).
+file(WRITE ${PROJECT_BINARY_DIR}/cases_check/bad_key.toml "[case]\ntype = \"shell_static\"\nname = \"b\"\n[mesh]\ntype = \"plate\"\nnx = 2\nny = 2\nnxx = 3\n")
+add_test(NAME cases_schema_names_a_bad_key
+         COMMAND sh -c "$<TARGET_FILE:fsi> check ${PROJECT_BINARY_DIR}/cases_check/bad_key.toml 2>&1 | grep -q \"mesh.nxx\" && { $<TARGET_FILE:fsi> check ${PROJECT_BINARY_DIR}/cases_check/bad_key.toml; test $? -eq 2; }")
+set_tests_properties(cases_schema_names_a_bad_key PROPERTIES LABELS "cases" TIMEOUT 60)
+
 # `--restart` on a case type without checkpoints is an input error (exit 2), not a
 # silent rerun from the start.
 add_test(NAME case_restart_without_checkpoints_is_refused

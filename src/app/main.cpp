@@ -69,6 +69,22 @@ int run_case(const fs::path& file, const fs::path& out_dir, const app::RunOption
   return kOk;
 }
 
+// Every key of each file against its case type's schema (names, types, ranges, choices)
+// without running anything: for checking shipped and edited case files quickly. Checks
+// that need the model (mesh groups, a grid's patches, one key against another) happen
+// when the case runs.
+int check_cases(const std::vector<std::string>& files) {
+  for (const auto& name : files) {
+    const fs::path file(name);
+    if (!fs::exists(file)) throw InputError(fmt::format("{}: case file not found", file.string()));
+    const app::CaseType& type = find_type(file);
+    const CaseFile c = CaseFile::load(file, app::schema_for(type));
+    log::info("{}: {} case '{}': every key known and within its range", file.string(), type.name,
+              c.string("case.name"));
+  }
+  return kOk;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -86,6 +102,10 @@ int main(int argc, char** argv) {
   run->add_option("case", case_file, "case file (TOML)")->required();
   run->add_option("-o,--output", out_dir, "output folder (default: out/<case.name>)");
   run->add_flag("--restart", options.restart, "continue from the latest checkpoint in the output folder");
+
+  auto* check = cli.add_subcommand("check", "check case files against their schema without running them");
+  std::vector<std::string> check_files;
+  check->add_option("cases", check_files, "case files (TOML)")->required();
 
   auto* describe =
       cli.add_subcommand("describe", "list every case-file key with default, unit and allowed values");
@@ -109,6 +129,7 @@ int main(int argc, char** argv) {
   try {
     log::set_level(log::parse_level(level));
     if (*run) return run_case(case_file, out_dir, options);
+    if (*check) return check_cases(check_files);
     if (*describe) return app::describe(std::cout, describe_type);
     if (*verify) return app::verify(std::cout, tier, argv[0]);
     if (mesh.selected()) return mesh.run();
