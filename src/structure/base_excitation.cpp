@@ -15,9 +15,11 @@ std::complex<double> base_excitation_transmissibility(double r, double zeta, dou
 
 ModalEstimate modal_estimate_from_transmissibility(std::complex<double> h, double participation) {
   if (!std::isfinite(participation) || !(participation > 0.0))
-    throw InputError(fmt::format("modal estimate: participation factor {} must be finite and > 0", participation));
+    throw InputError(
+        fmt::format("modal estimate: participation factor {} must be finite and > 0", participation));
   if (!std::isfinite(h.real()) || !std::isfinite(h.imag()))
-    throw InputError(fmt::format("modal estimate: transmissibility ({}, {}) is not finite", h.real(), h.imag()));
+    throw InputError(
+        fmt::format("modal estimate: transmissibility ({}, {}) is not finite", h.real(), h.imag()));
   ModalEstimate e;
   const std::complex<double> g = (h - 1.0) / participation;
   if (g.real() == 0.0) return e;  // H − 1 purely imaginary (or 0): no finite r in the model

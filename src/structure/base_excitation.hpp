@@ -34,7 +34,8 @@ struct ModalEstimate {
 
 /// r and ζ from H = (tip amplitude / root amplitude) e^{−i lag} and the participation
 /// factor Γ > 0 (InputError otherwise, or for a non-finite H).
-ModalEstimate modal_estimate_from_transmissibility(std::complex<double> transmissibility, double participation);
+ModalEstimate modal_estimate_from_transmissibility(std::complex<double> transmissibility,
+                                                   double participation);
 
 /// H of the model for given r, ζ, Γ (the forward map; for tests and plots).
 std::complex<double> base_excitation_transmissibility(double frequency_ratio, double damping_ratio,

@@ -19,7 +19,8 @@
 using namespace fsi::structure;
 
 TEST(BaseExcitation, UniformCantileverParticipationFromTheModeShape) {
-  // φ(x) = cosh βx − cos βx − σ (sinh βx − sin βx), β L = 1.8751041, σ = (cosh βL + cos βL)/(sinh βL + sin βL).
+  // φ(x) = cosh βx − cos βx − σ (sinh βx − sin βx), β L = 1.8751041, σ = (cosh βL + cos βL)/(sinh βL + sin
+  // βL).
   const double bl = 1.87510407, sigma = (std::cosh(bl) + std::cos(bl)) / (std::sinh(bl) + std::sin(bl));
   const auto phi = [&](double x) {
     return std::cosh(bl * x) - std::cos(bl * x) - sigma * (std::sinh(bl * x) - std::sin(bl * x));
@@ -117,10 +118,12 @@ TEST(BaseExcitation, DryPlateSweepGivesTheModalFrequencyAndDamping) {
       const auto h = std::polar(row[3], -row[4] * std::numbers::pi / 180.0);
       const ModalEstimate e = modal_estimate_from_transmissibility(h, kUniformCantileverParticipation);
       ASSERT_TRUE(e.valid) << wing << " kG " << row[0];
-      EXPECT_TRUE(fsi::testing::report_at_most(std::string(wing) + " dry: estimated f_1 vs modal", "rel. error",
-                                               std::abs(row[1] / e.frequency_ratio - f1) / f1, 0.015));
+      EXPECT_TRUE(fsi::testing::report_at_most(std::string(wing) + " dry: estimated f_1 vs modal",
+                                               "rel. error", std::abs(row[1] / e.frequency_ratio - f1) / f1,
+                                               0.015));
       EXPECT_TRUE(fsi::testing::report_at_most(std::string(wing) + " dry: estimated zeta vs alpha/(2 w_1)",
-                                               "rel. error", std::abs(e.damping_ratio - zeta1) / zeta1, 0.05));
+                                               "rel. error", std::abs(e.damping_ratio - zeta1) / zeta1,
+                                               0.05));
     }
   }
 }
