@@ -11,13 +11,15 @@
 #   libgtest-dev         GoogleTest (verification suite)
 #   libbenchmark-dev     Google Benchmark (benchmarks/)
 #   libbenchmark-tools   its compare.py (U test against a stored baseline: scripts/bench.sh)
+#   libopenblas0-serial  optimised BLAS behind UMFPACK's dense frontal updates (Debian's libblas.so.3
+#                        alternative, picked at run time; serial, so it cannot oversubscribe OpenMP)
 #   cmake g++ make       build
 #   python3 python3-matplotlib  plotting scripts in validation/
 #   python3-numpy python3-scipy  compare.py's U test (libbenchmark-tools does not pull them in)
 set -euo pipefail
 
 packages=(cmake g++ make pkg-config libeigen3-dev libsuitesparse-dev libcli11-dev
-  libtomlplusplus-dev libspectra-dev libfmt-dev libgtest-dev libbenchmark-dev libbenchmark-tools python3 python3-matplotlib
+  libtomlplusplus-dev libspectra-dev libfmt-dev libgtest-dev libbenchmark-dev libbenchmark-tools libopenblas0-serial python3 python3-matplotlib
   python3-numpy python3-scipy)
 
 missing=()
