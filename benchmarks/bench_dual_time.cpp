@@ -5,7 +5,8 @@
 // (Re = 1e4), M = 0.1, Weiss-Smith preconditioning, far field on every face, the
 // smooth deformation x = X + A sin(2πt) sin(πX) sin(πY) sin(πZ)(1, 0.7, 0.5).
 // Arguments {n, threads}. Counters: ns_per_cell_inner (a step's time / (cells · 10)),
-// ns_per_cell (per step), bytes_per_cell (heap held by grid, solver and fields).
+// ns_per_cell (per step), bytes_per_cell (heap held by grid, solver and fields after
+// construction), bytes_per_cell_after_steps (also what the steps allocated on first use).
 // BM_NewtonKrylovStep: the same step with the newton_krylov inner solver, 2 Newton
 // steps of 5 GMRES products each (one product = a residual evaluation and an ADI
 // sweep, so 10 products cost about what 10 ADI iterations do, plus the Newton
@@ -43,10 +44,11 @@ struct Problem {
   std::unique_ptr<DualTimeSolver> solver;
   NodeMap motion;
   double cells = 0.0;
-  std::size_t bytes = 0;
+  std::size_t bytes = 0;  ///< heap held after construction
+  std::size_t heap0 = 0;  ///< heap in use before construction
 
   Problem(int n, InnerSolver inner) {
-    const std::size_t heap0 = heap_in_use();
+    heap0 = heap_in_use();
     FlowConditions fc;
     fc.mach = 0.1;
     fc.reynolds = 1.0e4;
@@ -104,6 +106,13 @@ void counters(benchmark::State& state, const Problem& p, double inner) {
   state.counters["threads"] = static_cast<double>(state.range(1));
 }
 
+// What the solver holds after its steps: storage allocated on first use (the
+// Newton-Krylov preconditioner's factors, ~2 kB per cell, and GMRES work vectors).
+// Problems built later are not counted: the step benchmarks run before BM_GridMotionRefresh.
+void held_after_steps(benchmark::State& state, const Problem& p) {
+  state.counters["bytes_per_cell_after_steps"] = static_cast<double>(heap_in_use() - p.heap0) / p.cells;
+}
+
 // One physical step: grid to t_{n+1}, 10 inner iterations, commit.
 void BM_DualTimeStep(benchmark::State& state) {
   Problem& p = problem(static_cast<int>(state.range(0)));
@@ -114,6 +123,7 @@ void BM_DualTimeStep(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   counters(state, p, kInner);
+  held_after_steps(state, p);
 }
 
 // The same step by Newton-Krylov: 2 Newton steps × 5 GMRES products.
@@ -126,6 +136,7 @@ void BM_NewtonKrylovStep(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   counters(state, p, kInner);
+  held_after_steps(state, p);
 }
 
 // The grid-motion / GCL / metric refresh of one step alone (same step redone).
