@@ -63,6 +63,7 @@ int run_case(const fs::path& file, const fs::path& out_dir, const app::RunOption
             file.string(), out.string());
   io::OutputDir dir(out);
   dir.check_writable();  // before the solve, not after it
+  dir.lock();            // the folder's only writer (a second run would clear this one's staging)
   type.run(c, dir, options);
   dir.commit();
   log::info("results written to {}", out.string());

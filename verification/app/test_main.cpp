@@ -112,6 +112,20 @@ TEST_F(Cli, UnwritableOutputFolderIsFoundBeforeComputing) {
   EXPECT_EQ(r.output.find("Newton"), std::string::npos) << "must fail before the solve: " << r.output;
 }
 
+// A folder another live run writes into (its .lock names process 1, which always runs)
+// is refused before the solve, and the other run's files are left alone.
+TEST_F(Cli, AFolderAnotherRunWritesIntoIsRefused) {
+  fs::create_directories(dir_ / "busy");
+  std::ofstream(dir_ / "busy" / ".lock") << "1\n";
+  std::ofstream(dir_ / "busy" / "theirs.csv") << "x\n";
+  const auto r = fsi("run " + write("c.toml", plate("name = 'p'")) + " -o " + (dir_ / "busy").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find("another fsi run (process 1)"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("Newton"), std::string::npos) << "must fail before the solve: " << r.output;
+  EXPECT_TRUE(fs::exists(dir_ / "busy" / "theirs.csv"));
+  EXPECT_TRUE(fs::exists(dir_ / "busy" / ".lock"));
+}
+
 // Sizes each within range whose product does not fit in memory: refused with
 // needed vs available before anything is allocated (they ended in bad_alloc).
 TEST_F(Cli, CasesTooLargeForMemoryAreRefused) {

@@ -4,6 +4,7 @@
 // that cannot be created is an fsi::Error naming it.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -119,5 +120,51 @@ TEST(OutputDir, CheckWritableCreatesNothingAndNamesTheBadFolder) {
     EXPECT_THROW(no_write.check_writable(), fsi::InputError);
   }
   fs::permissions(ro, fs::perms::owner_all);
+  fs::remove_all(d);
+}
+
+// One writer per folder: the lock holds this process's id and goes with the OutputDir; a
+// live holder (pid 1 always runs) is refused with its id named; a lock left by a process
+// that has exited is taken over; a folder the lock created for a run that wrote nothing
+// is removed again.
+TEST(OutputDir, LockRefusesALiveWriterAndTakesOverAStaleLock) {
+  const fs::path d = fresh("lock");
+  const fs::path out = d / "run";
+  {
+    OutputDir dir(out);
+    dir.lock();
+    ASSERT_TRUE(fs::exists(out / ".lock"));
+    EXPECT_EQ(read(out / ".lock"), std::to_string(::getpid()) + "\n");
+    std::ofstream(dir.file("a.csv")) << "1\n";
+    dir.commit();
+  }
+  EXPECT_FALSE(fs::exists(out / ".lock"));
+  EXPECT_TRUE(fs::exists(out / "a.csv"));
+  std::ofstream(out / ".lock") << "1\n";
+  try {
+    OutputDir dir(out);
+    dir.lock();
+    ADD_FAILURE() << "a lock held by a live process was taken";
+  } catch (const fsi::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("process 1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(out.string()), std::string::npos) << e.what();
+  }
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  ::waitpid(child, nullptr, 0);  // reaped: the id no longer names a process
+  std::ofstream(out / ".lock") << child << "\n";
+  {
+    OutputDir dir(out);
+    EXPECT_NO_THROW(dir.lock());
+    EXPECT_EQ(read(out / ".lock"), std::to_string(::getpid()) + "\n");
+  }
+  EXPECT_TRUE(fs::exists(out / "a.csv"));  // earlier results untouched
+  {
+    OutputDir dir(d / "empty_run");
+    dir.lock();
+    EXPECT_TRUE(fs::exists(d / "empty_run"));
+  }
+  EXPECT_FALSE(fs::exists(d / "empty_run"));
   fs::remove_all(d);
 }
