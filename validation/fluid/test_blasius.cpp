@@ -35,6 +35,7 @@
 #include "fluid/grid_generators.hpp"
 #include "fluid/residual.hpp"
 #include "fluid/steady_solver.hpp"
+#include "fluid/surface_loads.hpp"
 #include "support/report.hpp"
 
 using namespace fsi::fluid;
@@ -186,6 +187,10 @@ struct PlateResult {
   double profile_error_max = 0.0;
   double edge_velocity = 0.0;     // U_e/U∞ (largest of the stations)
   double iteration_change = 0.0;  // max change of C_f/Blasius and u/U_e over the last quarter of the run
+  // Skin-friction drag of the plate faces with 0.25 <= x <= 0.75 by fluid::SurfaceLoads (the
+  // wall-face momentum flux of the residual, the path the coupled cases' loads take) over
+  // the Blasius drag of the same faces, U∞-based: Σ_f 0.332 ρU∞² A_f / √Re_x(x_f).
+  double drag_ratio = 0.0;
 };
 
 // C_f √Re_x / (2 f''(0)) at the plate cells in the middle, and u/U_e with the Blasius
@@ -303,6 +308,24 @@ PlateResult solve_plate(const Level& lv) {
   const PlateMeasure m2 = measure(g, ps, fs, q);
 
   PlateResult out;
+  {
+    FlowField r = q;
+    bcs.apply(g, q);
+    res.evaluate(q, r);
+    SurfaceLoads loads(g, {"plate"});
+    loads.set_reference_pressure(fs.pressure);
+    loads.from_residual(res);
+    const double nu = fs.gas.viscosity / fs.density, uinf = fs.velocity.norm();
+    double drag = 0.0, blasius_drag = 0.0;
+    for (std::size_t f = 0; f < loads.faces().size(); ++f) {
+      const WallFace& w = loads.faces()[f];
+      if (w.centre.x() < kCfFrom || w.centre.x() > kCfTo) continue;
+      drag += loads.tractions()[f].x() * w.area;
+      blasius_drag +=
+          blasius().fpp0 * fs.density * uinf * uinf / std::sqrt(uinf * w.centre.x() / nu) * w.area;
+    }
+    out.drag_ratio = drag / blasius_drag;
+  }
   out.name = lv.name;
   out.cells = g.cell_count();
   out.iterations = sr.iterations + sr2.iterations;
@@ -327,10 +350,10 @@ PlateResult solve_plate(const Level& lv) {
   std::printf(
       "%s: %zu cells, %d it (drop %.1e, %.1f s): C_f max err %.4f (U_e-based %.4f, mean ratio %.4f), profile "
       "err %.4f %.4f "
-      "%.4f, U_e/U %.4f, iteration change %.1e\n",
+      "%.4f, U_e/U %.4f, iteration change %.1e, SurfaceLoads drag / Blasius %.4f\n",
       lv.name.c_str(), out.cells, out.iterations, out.drop, out.seconds, out.cf_error, out.cf_edge_error,
       out.cf_mean_ratio, out.profile_error[0], out.profile_error[1], out.profile_error[2], out.edge_velocity,
-      out.iteration_change);
+      out.iteration_change, out.drag_ratio);
   return out;
 }
 
@@ -467,6 +490,13 @@ TEST(Blasius, FlatPlateMatchesBlasius) {
   // singularity) and the last quarter (the outflow boundary on the plate) are excluded.
   EXPECT_TRUE(fsi::testing::report_at_most("Blasius C_f medium grid", "max rel. error 0.25<=x<=0.75",
                                            m.cf_error, 0.02));
+  // The same middle of the plate through fluid::SurfaceLoads (issue 11: the wall-face flux
+  // the coupled loads use, not the cell gradient above): its drag against the Blasius drag
+  // of those faces within the same 2% (a face-weighted mean of the local C_f errors; the
+  // midpoint rule on x^-1/2 adds < 1e-4 there).
+  EXPECT_TRUE(fsi::testing::report_at_most("Blasius drag by SurfaceLoads, medium grid",
+                                           "|D / D_Blasius - 1| 0.25<=x<=0.75", std::abs(m.drag_ratio - 1.0),
+                                           0.02));
   // 1% of U on u/U at each of the three stations: twice the discretisation error of this
   // grid (measured 0.52% at worst, x = 0.3; it falls to 0.16% on the 160 x 128 grid, so it
   // is grid error and the bound leaves room for its variation between compilers, not for
