@@ -148,11 +148,11 @@ TEST(PlungeCase, ConvergesWithWaterUnitsAndRestartsBitForBit) {
   const auto scol = [&](const std::string& name) { return fsi::testing::csv_column(hsum, name); };
   const auto& srow = summary[0];
   if (srow[scol("wet_frequency_hz_estimate")] > 0.0) {
-    const auto h = fsi::structure::base_excitation_transmissibility(
+    const auto model = fsi::structure::base_excitation_transmissibility(
         srow[scol("frequency_hz")] / srow[scol("wet_frequency_hz_estimate")],
         srow[scol("wet_damping_ratio_estimate")], fsi::structure::kUniformCantileverParticipation);
-    EXPECT_NEAR(std::abs(h), srow[scol("tip_amplitude_ratio")], 1e-9);
-    EXPECT_NEAR(-std::arg(h) * 180.0 / std::numbers::pi, srow[scol("tip_phase_lag_deg")], 1e-7);
+    EXPECT_NEAR(std::abs(model), srow[scol("tip_amplitude_ratio")], 1e-9);
+    EXPECT_NEAR(-std::arg(model) * 180.0 / std::numbers::pi, srow[scol("tip_phase_lag_deg")], 1e-7);
   } else {
     EXPECT_EQ(srow[scol("wet_damping_ratio_estimate")], 0.0);
   }

@@ -177,9 +177,10 @@ TEST(UnsteadyCase, BadInputIsNamedAndWritesNothing) {
       m = e.what();
     }
     // Nothing committed into the output folder.
-    if (fs::exists(d))
+    if (fs::exists(d)) {
       for (const auto& e : fs::directory_iterator(d))
         EXPECT_EQ(e.path().filename().string()[0], '.') << e.path();
+    }
     fs::remove_all(d);
     return m;
   };

@@ -62,7 +62,7 @@ TEST(BaseExcitation, InversionRecoversFrequencyRatioAndDamping) {
 // the last period.
 TEST(BaseExcitation, TimeIntegratedOscillatorThroughTheHarmonicFit) {
   const double omega = 2.0 * std::numbers::pi * 1.738, z0 = 0.0175, gamma = 1.566;
-  for (const auto [r, zeta] : {std::pair{0.6, 0.15}, std::pair{1.4, 0.25}}) {
+  for (const auto& [r, zeta] : {std::pair{0.6, 0.15}, std::pair{1.4, 0.25}}) {
     const double wn = omega / r, period = 2.0 * std::numbers::pi / omega, h = period / 400.0;
     const auto accel = [&](double t, double q, double v) {
       return gamma * omega * omega * z0 * std::sin(omega * t) - 2.0 * zeta * wn * v - wn * wn * q;
