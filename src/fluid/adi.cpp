@@ -64,12 +64,6 @@ void AdiSolver::step(FlowField& q, const FlowField& r, const std::vector<Field>&
   }
 }
 
-void AdiSolver::update(const FlowField& q, const FlowField& r, const std::vector<Field>& dt,
-                       double time_coefficient, double ur_floor, FlowField& dq) {
-  sweep(q, r, dt, time_coefficient, ur_floor);
-  for (int b = 0; b < residual_.grid().block_count(); ++b) dq.block(b) = x_[static_cast<std::size_t>(b)];
-}
-
 AdiSolver::LineWork::LineWork(int n)
     : lower(static_cast<std::size_t>(n)),
       diag(static_cast<std::size_t>(n)),

@@ -37,20 +37,15 @@ class AdiSolver {
   void step(FlowField& q, const FlowField& r, const std::vector<Field>& dt, double time_coefficient = 0.0,
             double ur_floor = 0.0);
 
-  /// The same ΔQ (all cells of dq's blocks overwritten: ghosts hold no meaning)
-  /// without touching q and without the positivity safeguard: the linear map r ↦ ΔQ of
-  /// the factored operator at fixed q, as a preconditioner (newton_krylov.hpp).
-  void update(const FlowField& q, const FlowField& r, const std::vector<Field>& dt, double time_coefficient,
-              double ur_floor, FlowField& dq);
-
-  /// Factors the operator of update() at q once (D and the block Thomas factors of
+  /// Factors the operator of step() at q once (the linear map r ↦ ΔQ, without the
+  /// positivity safeguard) (D and the block Thomas factors of
   /// every line, fluid/block_tridiagonal.hpp) for many apply_factored() calls: the
   /// Newton-Krylov preconditioner is the same map for every GMRES product of a Newton
   /// step, and rebuilding its flux Jacobians and pivots per product was about half of
   /// the inner solve's time. Holds 3 × 75 + 25 doubles per cell (≈ 2 kB) while alive.
   /// The face Jacobians use the residual's U_r and face speeds as they are now.
   void factor(const FlowField& q, const std::vector<Field>& dt, double time_coefficient, double ur_floor);
-  /// ΔQ of update() at the factored state for the residual r, into dq (real cells).
+  /// ΔQ of that map for the residual r, into dq (all cells overwritten; ghosts hold no meaning).
   /// Matrix-vector products only; InputError if factor() was not called.
   void apply_factored(const FlowField& r, FlowField& dq);
   /// Frees the factors of factor().
