@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <utility>
@@ -46,6 +47,29 @@ double StepReport::drop() const {
 }
 
 namespace {
+
+// ±1 from a hash of (block, i, j, k, variable) (the multiplicative constants of
+// Teschner et al. 2003's spatial hash): a fixed, irregular pattern, so that the rounding
+// floor is a function of the state alone (restarts stay bit for bit).
+double rounding_sign(int b, int i, int j, int k, int e) {
+  const std::uint32_t h =
+      (static_cast<std::uint32_t>(i) * 73856093u) ^ (static_cast<std::uint32_t>(j) * 19349663u) ^
+      (static_cast<std::uint32_t>(k) * 83492791u) ^ (static_cast<std::uint32_t>(e) * 2654435761u) ^
+      (static_cast<std::uint32_t>(b) * 40503u);
+  return (h >> 7) & 1u ? 1.0 : -1.0;
+}
+
+// f(b, i, j, k, c) for every real cell c = (i, j, k) of every block b, serially.
+template <class F>
+void for_each_real_cell(const MultiblockGrid& grid, F&& f) {
+  for (int b = 0; b < grid.block_count(); ++b) {
+    const auto& blk = grid.block(b);
+    const auto& lay = blk.layout();
+    for (int k = 0; k < blk.nk(); ++k)
+      for (int j = 0; j < blk.nj(); ++j)
+        for (int i = 0; i < blk.ni(); ++i) f(b, i, j, k, lay.index(i, j, k));
+  }
+}
 
 // BDF coefficients of the physical-time term: (a2 V^{n+1}W^{n+1} − a1 V^nW^n + a0 V^{n−1}W^{n−1})/Δt.
 struct Bdf {
@@ -202,7 +226,7 @@ StepReport DualTimeSolver::iterate() {
     const Vec5 l2 = residual_norms(grid_, r_).l2;
     if (it == 0) {
       rep.first = l2;
-      rep.rounding_floor = rounding_floor(time_coefficient);
+      rep.rounding_floor = rounding_floor(r_);
       if (!options_.relative_to_step_start || !step_reference_) step_reference_ = l2;
     }
     rep.last = l2;
@@ -314,30 +338,45 @@ void DualTimeSolver::restore(const DualTimeState& s) {
   refresh_geometry(true);
 }
 
-// Per equation: rounding_floor · ε · RMS over real cells of a₂|W_e|/Δt, the size of
-// the physical-time term of R*/V, whose rounding R* cannot be resolved below (measured:
-// the M 0.05 vortex's inner iterations level off at 40-50 ε times it in every equation).
-// The three momentum equations share the scale a₂ρ|u|/Δt: a component that is zero
-// (w in a 2D flow) still carries the rounding of the others.
-Vec5 DualTimeSolver::rounding_floor(double time_coefficient) const {
-  Vec5 sum = Vec5::Zero();
-  if (!(options_.rounding_floor > 0.0)) return sum;
-  long cells = 0;
-  const auto& gas = residual_.gas();
-  for (int b = 0; b < grid_.block_count(); ++b) {
-    const auto& blk = grid_.block(b);
-    const auto& lay = blk.layout();
-    for (int k = 0; k < blk.nk(); ++k)
-      for (int j = 0; j < blk.nj(); ++j)
-        for (int i = 0; i < blk.ni(); ++i, ++cells) {
-          Vec5 w = conservative_from_primitive(cell_q(q_.block(b), lay.index(i, j, k)), gas).cwiseAbs2();
-          w.segment<3>(1).setConstant(w.segment<3>(1).sum());
-          sum += w;
-        }
-  }
-  if (cells == 0) return sum;
-  return (options_.rounding_floor * std::numeric_limits<double>::epsilon() * time_coefficient) *
-         (sum / static_cast<double>(cells)).cwiseSqrt();
+void DualTimeSolver::allocate_work_fields() {
+  if (qp_.block_count() != 0) return;
+  qp_ = q_;
+  rp_ = q_;
+  dq_ = q_;
+}
+
+// Per equation: rounding_floor × L2 of ΔR*/V, ΔR* = R*(q ⊙ (1 + ε s)) − R*(q) for a
+// fixed pattern s = ±1 per entry (a hash of block, cell and variable): the change of R*
+// when every state entry moves by one rounding unit, i.e. the residual of the nearest
+// other representable states, below which no inner solver can resolve R*. It contains
+// the physical-time term's rounding a₂V ∂W/∂Q (εq)/Δt and, at low Mach, the larger one
+// of the pressure differences in the preconditioned Roe dissipation, ε p/(U_r h) in
+// continuity (×H in energy, p/h in momentum), which a formula from the time term alone
+// missed by 30-100× at M 0.005. Measured: the Newton-Krylov iterations level off at
+// 0.45-0.7 of ΔR* at M 0.005 and 0.05 (test_dual_time_order), so the default factor 2
+// accepts them there; `r` holds R*(q_) on entry and is left unchanged.
+Vec5 DualTimeSolver::rounding_floor(const FlowField& r) {
+  if (!(options_.rounding_floor > 0.0)) return Vec5::Zero();
+  allocate_work_fields();
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  for_each_real_cell(grid_, [&](int b, int i, int j, int k, std::ptrdiff_t c) {
+    auto qp = cell_q(qp_.block(b), c);
+    qp = cell_q(q_.block(b), c);
+    for (int e = 0; e < 5; ++e) qp[e] *= 1.0 + rounding_sign(b, i, j, k, e) * eps;
+  });
+  unsteady_residual(qp_, rp_);
+  for_each_real_cell(grid_, [&](int b, int, int, int, std::ptrdiff_t c) {
+    cell_q(rp_.block(b), c) -= cell_q(r.block(b), c);
+  });
+  // the evaluation left the residual's U_r at the perturbed state: restore it
+  bcs_.apply(grid_, q_);
+  residual_.update_reference_velocity(q_);
+  const Vec5 response = residual_norms(grid_, rp_).l2;
+  Vec5 floor = options_.rounding_floor * response;
+  // The three momentum equations share one scale: a component that is zero (w in a 2D
+  // flow) still carries the rounding of the others.
+  floor.segment<3>(1).setConstant(floor.segment<3>(1).maxCoeff());
+  return floor;
 }
 
 // One inexact Newton step on R*(Q) = 0 (Knoll & Keyes 2004): J ΔQ = −R*, J = ∂R*/∂Q
@@ -348,14 +387,12 @@ Vec5 DualTimeSolver::rounding_floor(double time_coefficient) const {
 // Unknowns are scaled per variable by D = RMS of the first preconditioned update
 // P⁻¹(−R*), so that p, u and T increments of very different sizes (p ~ 1/(γM²), its
 // changes ~ ρu²) weigh alike in GMRES's norm; GMRES solves (P⁻¹ J D) y = P⁻¹(−R*) and
-// ΔQ = D y. q_ then gets ΔQ with the positivity safeguard of the ADI update.
+// ΔQ = D y. With krylov.coarse_correction the preconditioner also solves the five
+// uniform modes exactly (UniformModeCorrection: P⁻¹ + Z E⁺ Zᵀ). q_ then gets ΔQ with
+// the positivity safeguard of the ADI update.
 int DualTimeSolver::newton_krylov_update(double time_coefficient, double ur_floor) {
   const Eigen::Index n = real_cell_unknowns(grid_);
-  if (qp_.block_count() == 0) {
-    qp_ = q_;
-    rp_ = q_;
-    dq_ = q_;
-  }
+  allocate_work_fields();
   KrylovVector x0, r0;
   pack_real_cells(grid_, q_, x0);
   pack_real_cells(grid_, r_, r0);
@@ -382,25 +419,30 @@ int DualTimeSolver::newton_krylov_update(double time_coefficient, double ur_floo
     for (Eigen::Index i = 0; i < n; i += 5) v.segment<5>(i).array() *= scale.array();
     return v;
   };
-  auto apply = [&](const KrylovVector& y, KrylovVector& out) {
-    const KrylovVector v = unscale(y);
+  // J v by a forward difference of R* (unscaled v); a failed residual evaluation fills
+  // `out` with NaN, which ends GMRES and is reported below.
+  auto jacobian = [&](const KrylovVector& v, KrylovVector& out) {
     const double eps = difference_step(x0, v);
     if (eps == 0.0) {
-      out.setZero();
+      out.setZero(n);
       return;
     }
     unpack_real_cells(grid_, x0 + eps * v, qp_);
     try {
       unsteady_residual(qp_, rp_);
     } catch (const NumericalError&) {
-      out.setConstant(std::numeric_limits<double>::quiet_NaN());  // ends GMRES: reported below
+      out.setConstant(n, std::numeric_limits<double>::quiet_NaN());
       return;
     }
     pack_real_cells(grid_, rp_, out);
     out = (out - r0) / eps;
   };
+  auto apply = [&](const KrylovVector& y, KrylovVector& out) { jacobian(unscale(y), out); };
+  UniformModeCorrection coarse;
+  if (options_.krylov.coarse_correction) coarse.build(n, jacobian);
   auto scaled_precondition = [&](const KrylovVector& v, KrylovVector& out) {
     precondition(v, out);
+    coarse.add_to(v, out);
     for (Eigen::Index i = 0; i < n; i += 5) out.segment<5>(i).array() /= scale.array();
   };
   KrylovVector b = -r0, y = KrylovVector::Zero(n);
@@ -410,21 +452,14 @@ int DualTimeSolver::newton_krylov_update(double time_coefficient, double ur_floo
   // the residual evaluations above left the residual's U_r at perturbed states: restore it
   bcs_.apply(grid_, q_);
   residual_.update_reference_velocity(q_);
-  for (int b2 = 0; b2 < grid_.block_count(); ++b2) {
-    const auto& blk = grid_.block(b2);
-    const auto& lay = blk.layout();
-    for (int k = 0; k < blk.nk(); ++k)
-      for (int j = 0; j < blk.nj(); ++j)
-        for (int i = 0; i < blk.ni(); ++i) {
-          const std::ptrdiff_t c = lay.index(i, j, k);
-          const Vec5 d = cell_q(dq_.block(b2), c);
-          auto qc = cell_q(q_.block(b2), c);
-          double s = 1.0;  // at most a 50% decrease of p or T per update, as in adi.cpp
-          if (d[kP] < -0.5 * qc[kP]) s = std::min(s, -0.5 * qc[kP] / d[kP]);
-          if (d[kT] < -0.5 * qc[kT]) s = std::min(s, -0.5 * qc[kT] / d[kT]);
-          qc += s * d;
-        }
-  }
+  for_each_real_cell(grid_, [&](int b, int, int, int, std::ptrdiff_t c) {
+    const Vec5 d = cell_q(dq_.block(b), c);
+    auto qc = cell_q(q_.block(b), c);
+    double s = 1.0;  // at most a 50% decrease of p or T per update, as in adi.cpp
+    if (d[kP] < -0.5 * qc[kP]) s = std::min(s, -0.5 * qc[kP] / d[kP]);
+    if (d[kT] < -0.5 * qc[kT]) s = std::min(s, -0.5 * qc[kT] / d[kT]);
+    qc += s * d;
+  });
   return kr.iterations;
 }
 

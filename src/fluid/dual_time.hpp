@@ -23,8 +23,8 @@
 // (residual_norms) is compared with the first inner iteration's; the step has
 // converged when every equation e has l2_e ≤ absolute_tolerance or
 // l2_e ≤ relative_tolerance · l2_e(first) (for a momentum component: the largest first
-// momentum residual, the components sharing one scale) or l2_e is at the rounding level of the
-// physical-time term (DualTimeOptions::rounding_floor). At max_inner iterations without
+// momentum residual, the components sharing one scale) or l2_e is at the rounding level of R*
+// itself (DualTimeOptions::rounding_floor). At max_inner iterations without
 // convergence the step is reported as not converged (StepReport::converged, a warning
 // log naming the step, the count and the reached drop per equation), never silently
 // accepted; with fail_on_unconverged the caller gets a NumericalError instead.
@@ -71,10 +71,12 @@ struct DualTimeOptions {
   /// identically zero, e.g. w-momentum in 2D, meets it).
   double absolute_tolerance = 1e-12;
   /// Rounding criterion: an equation e has also converged once its L2 of R*/V is
-  /// ≤ rounding_floor · ε · RMS(a₂|W_e|/Δt) (momentum: a₂ρ|u|/Δt for all three), the rounding level of R*'s
-  /// largest term (at low Mach p ~ 1/(γM²) makes that level far above absolute_tolerance, and no inner solver
-  /// gets below it). ≥ 0; 0 disables it.
-  double rounding_floor = 256.0;
+  /// ≤ rounding_floor × the L2 of the change of R*/V when every state entry moves by one
+  /// rounding unit (DualTimeSolver's rounding_floor(): one extra residual per iterate()
+  /// call). At low Mach p ~ 1/(γM²) puts that level far above absolute_tolerance, and
+  /// no inner solver gets below it (measured: they level off at 0.45-0.7 of it).
+  /// ≥ 0; 0 disables it (and the extra residual).
+  double rounding_floor = 2.0;
   double cfl = 20.0;        ///< pseudo-time CFL of the inner iterations
   double cfl_start = 20.0;  ///< first inner iteration's CFL (geometric ramp to cfl)
   int cfl_ramp = 0;         ///< inner iterations of the ramp within each step (0: none)
@@ -184,7 +186,8 @@ class DualTimeSolver {
 
  private:
   void refresh_geometry(bool metrics_changed);
-  Vec5 rounding_floor(double time_coefficient) const;
+  Vec5 rounding_floor(const FlowField& r);
+  void allocate_work_fields();  // qp_, rp_, dq_ on first use
   // One Newton-Krylov update of q_ from r_ = R*(q_); returns the GMRES products used.
   int newton_krylov_update(double time_coefficient, double ur_floor);
   void store_committed_sums();
@@ -201,7 +204,7 @@ class DualTimeSolver {
   FlowField r_;                       // R* work field
   std::vector<Field> dtau_;           // local pseudo-time steps
   std::vector<Field> vw_n_, vw_nm1_;  // V^n W^n and V^{n−1} W^{n−1} per cell
-  FlowField qp_, rp_, dq_;            // newton_krylov work: perturbed state, its R*, ADI output
+  FlowField qp_, rp_, dq_;  // newton_krylov and rounding_floor work: perturbed state, its R*, ADI output
   StateSource state_source_;
   bool geometry_moved_ = false;         // the grid has moved at some step (metrics-derived data to refresh)
   std::optional<Vec5> step_reference_;  // relative_to_step_start: first residual of the step

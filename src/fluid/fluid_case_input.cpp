@@ -410,10 +410,15 @@ void declare_inner_keys(CaseSchema& s) {
   s.add(real_key("inner.krylov_tolerance", "newton_krylov: GMRES relative tolerance per Newton step", "",
                  1e-2))
       .open_range(0.0, 1.0);
+  s.add(bool_key("inner.coarse_correction",
+                 "newton_krylov: also solve the five uniform modes exactly in the preconditioner (closed or "
+                 "periodic domains at low Mach, where the mean pressure is held only by the physical-time "
+                 "term; 5 more residuals per Newton step)",
+                 false));
   s.add(real_key("inner.rounding_floor",
-                 "an equation has also converged at this many machine epsilons of its physical-time term "
-                 "(0: off)",
-                 "", 256.0))
+                 "an equation has also converged at this multiple of its residual's change under a "
+                 "one-rounding-unit change of the state (0: off)",
+                 "", 2.0))
       .non_negative();
   s.add(real_key("inner.pseudo_time_length",
                  "L of the pseudo-time floor U_r >= L/(pi dt) in the pseudo-time term only (0: off)", "",
@@ -444,6 +449,7 @@ DualTimeOptions read_dual_time_options(const CaseFile& c, double dt, const std::
       c.string("inner.solver") == "newton_krylov" ? InnerSolver::newton_krylov : InnerSolver::adi;
   o.krylov.restart = o.krylov.max_iterations = static_cast<int>(c.integer("inner.krylov_vectors"));
   o.krylov.tolerance = c.real("inner.krylov_tolerance");
+  o.krylov.coarse_correction = c.boolean("inner.coarse_correction");
   o.rounding_floor = c.real("inner.rounding_floor");
   o.pseudo_time_length = c.real("inner.pseudo_time_length");
   o.fail_on_unconverged = c.boolean("inner.fail_on_unconverged");

@@ -44,7 +44,7 @@ MultiblockGrid read_grid(const CaseFile& c, std::uint64_t bytes_per_cell);
 SpatialOptions read_spatial_options(const CaseFile& c);
 /// [inner] keys of the dual-time inner iterations (fluid_unsteady, fsi_plunge):
 /// max_iterations, relative_tolerance, absolute_tolerance, cfl, cfl_start, cfl_ramp,
-/// solver, krylov_vectors, krylov_tolerance, rounding_floor, pseudo_time_length,
+/// solver, krylov_vectors, krylov_tolerance, coarse_correction, rounding_floor, pseudo_time_length,
 /// bdf1_first_step, fail_on_unconverged.
 void declare_inner_keys(CaseSchema& schema);
 /// Those keys with the physical step Δt (validated: InputError naming the file).

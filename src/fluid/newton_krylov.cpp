@@ -71,6 +71,31 @@ double difference_step(const KrylovVector& x, const KrylovVector& v) {
   return sqrt_eps * (1.0 + x.lpNorm<Eigen::Infinity>()) / vn;
 }
 
+void UniformModeCorrection::build(Eigen::Index n, const LinearAction& jacobian) {
+  if (n <= 0 || n % 5 != 0)
+    throw InputError(fmt::format("UniformModeCorrection: {} unknowns is not a positive multiple of 5", n));
+  KrylovVector z(n), jz(n);
+  for (int c = 0; c < 5; ++c) {
+    z.setZero();
+    for (Eigen::Index i = c; i < n; i += 5) z[i] = 1.0;
+    jacobian(z, jz);
+    Vec5 col = Vec5::Zero();
+    for (Eigen::Index i = 0; i < n; i += 5) col += jz.segment<5>(i);
+    e_.col(c) = col;
+  }
+  if (!e_.allFinite()) throw NumericalError("UniformModeCorrection: non-finite coarse operator");
+  solver_.compute(e_);
+  built_ = true;
+}
+
+void UniformModeCorrection::add_to(const KrylovVector& r, KrylovVector& y) const {
+  if (!built_) return;
+  Vec5 zr = Vec5::Zero();
+  for (Eigen::Index i = 0; i + 5 <= r.size(); i += 5) zr += r.segment<5>(i);
+  const Vec5 c = solver_.solve(zr);
+  for (Eigen::Index i = 0; i + 5 <= y.size(); i += 5) y.segment<5>(i) += c;
+}
+
 Eigen::Index real_cell_unknowns(const MultiblockGrid& grid) {
   Eigen::Index n = 0;
   for (const auto& blk : grid.blocks()) n += 5 * static_cast<Eigen::Index>(blk.layout().cell_count());

@@ -19,6 +19,7 @@
 // difference keeps about half the digits of F).
 
 #include <Eigen/Core>
+#include <Eigen/QR>
 
 #include <functional>
 
@@ -35,6 +36,9 @@ struct KrylovOptions {
   int max_iterations = 30;  ///< matrix-vector products in all (≥ 1)
   /// Stop when ‖P⁻¹(b − A x)‖ ≤ tolerance ‖P⁻¹ b‖ (in (0, 1)).
   double tolerance = 1e-2;
+  /// Add the uniform-mode coarse correction (UniformModeCorrection) to the
+  /// preconditioner: 5 more residual evaluations per Newton step.
+  bool coarse_correction = false;
 };
 
 /// Throws InputError naming the field and the allowed range.
@@ -55,6 +59,35 @@ KrylovReport solve_gmres(Eigen::Index n, const LinearAction& apply, const Linear
 /// Forward-difference step ε for J v at x (Knoll & Keyes 2004): √ε_mach (1 + ‖x‖∞)/‖v‖₂;
 /// 0 for v = 0.
 double difference_step(const KrylovVector& x, const KrylovVector& v);
+
+/// Two-level additive preconditioner (Nicolaides 1987, SIAM J. Numer. Anal. 24:355-365;
+/// Smith, Bjørstad & Gropp 1996, Domain Decomposition §2.3) on the five uniform modes of
+/// a cell-packed vector: Z = [z_0 … z_4], z_c = one in variable c of every cell. The
+/// coarse operator E = Zᵀ J Z (5 × 5) comes from five products J z_c; the correction
+///   M⁻¹ r = P⁻¹ r + Z E⁺ Zᵀ r
+/// solves the Galerkin problem on span Z exactly (Zᵀ J Z E⁺ Zᵀ r = Zᵀ r for regular E).
+/// Why: in a closed or fully periodic domain at low Mach, the mean pressure and
+/// temperature are held only by the physical-time term a₂V ∂W/∂Q/Δt, of weight ~γM²
+/// against the pseudo-time term of the ADI preconditioner, so P⁻¹J has an eigenvalue
+/// ~1e-4 on that mode at M 0.005 and GMRES(20) leaves it (measured: the mean continuity
+/// residual grows from −3.6e-12 to 2.2e-11 in the first Newton step and then stays,
+/// test_dual_time_order). E⁺ is the complete-orthogonal-decomposition pseudo-inverse,
+/// so a uniform mode that J does not see (E singular) is left to P⁻¹.
+class UniformModeCorrection {
+ public:
+  /// E from J z_c, c = 0 … 4, with `jacobian` the action v ↦ J v on vectors of n
+  /// entries (n a multiple of 5).
+  void build(Eigen::Index n, const LinearAction& jacobian);
+  /// y += Z E⁺ Zᵀ r (no-op before build).
+  void add_to(const KrylovVector& r, KrylovVector& y) const;
+  bool built() const { return built_; }
+  const Mat5& coarse_operator() const { return e_; }
+
+ private:
+  Mat5 e_ = Mat5::Zero();
+  Eigen::CompleteOrthogonalDecomposition<Mat5> solver_;
+  bool built_ = false;
+};
 
 /// Real cells of a 5-variable field, block by block in layout order, into a vector of
 /// 5 × (real cells) entries; and back (ghosts untouched).

@@ -65,8 +65,9 @@ fsi_add_test(test_surface_loads SOURCES test_surface_loads.cpp
 fsi_add_test(test_surface_pressure SOURCES test_surface_pressure.cpp
              LABELS verification TIMEOUT 60 LIBS fsi_fluid)
 
-# Tests of the unsteady solver on moving and deforming grids. test_dual_time_order runs ~50 s alone
-# (the M 0.05 Newton-Krylov order study on 32² is most of it); its timeout allows a loaded machine.
+# Tests of the unsteady solver on moving and deforming grids. test_dual_time_order runs ~90 s alone
+# (the M 0.05 and M 0.005 Newton-Krylov order studies on 32² are most of it); its timeout allows a
+# loaded machine.
 fsi_add_test(test_grid_motion SOURCES test_grid_motion.cpp
              LABELS verification TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_theodorsen SOURCES test_theodorsen.cpp LABELS unit TIMEOUT 60 LIBS fsi_fluid)

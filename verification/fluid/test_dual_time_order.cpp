@@ -2,8 +2,8 @@
 // exact Euler solution at all times; Yee, Sandham & Djomehri 1999): fixed coarse
 // space grid, Δt = T/N, the solutions of successive N differenced so that
 // the spatial error (the same for every N) cancels (successive differences). At M = 0.5 without and M = 0.05
-// with Weiss-Smith preconditioning (Newton-Krylov inner solver; M = 0.005: DISABLED_,
-// see there), on a fixed and on
+// and 0.005 with Weiss-Smith preconditioning (Newton-Krylov inner solver; at M 0.005 with
+// the uniform-mode coarse correction, see there), on a fixed and on
 // a rigidly plunging grid, and with one, two and four blocks (lagged interfaces in
 // ADI): BDF2 order ≥ 1.9, the same solution with any block count, inner iterations
 // per step reported.
@@ -13,6 +13,7 @@
 #include <limits>
 #include <memory>
 
+#include "core/error.hpp"
 #include "fluid/dual_time.hpp"
 #include "support/report.hpp"
 #include "unsteady_test_support.hpp"
@@ -30,7 +31,22 @@ struct Study {
   int cells = 16;
   double t_end = 0.4;  // the vortex moves 1.3 radii
   InnerSolver inner = InnerSolver::adi;
+  bool coarse_correction = false;  // newton_krylov: UniformModeCorrection
+  double relative_tolerance = 1e-9;
+  double absolute_tolerance = 1e-12;
+  double rounding_floor = 2.0;  // DualTimeOptions' default
 };
+
+// The low-Mach studies: preconditioned, Newton-Krylov inner solver, 32² (see below).
+Study low_mach_study(double mach, bool coarse_correction) {
+  Study st;
+  st.mach = mach;
+  st.precondition = true;
+  st.cells = 32;
+  st.inner = InnerSolver::newton_krylov;
+  st.coarse_correction = coarse_correction;
+  return st;
+}
 
 struct Solution {
   FlowField q;
@@ -89,11 +105,13 @@ Solution solve(const Study& st, int steps) {
     o.cfl = o.cfl_start = 5.0;
     o.max_inner = 30;  // Newton steps (4-9 used)
     o.krylov.restart = o.krylov.max_iterations = 20;
+    o.krylov.coarse_correction = st.coarse_correction;
   }
   // Inner tolerance far below the temporal error of the finest compared level (~1e-5):
   // the measured order is then BDF2's, not the inner iterations' floor (unsteady.md §1).
-  o.relative_tolerance = 1e-9;
-  o.absolute_tolerance = 1e-12;
+  o.relative_tolerance = st.relative_tolerance;
+  o.absolute_tolerance = st.absolute_tolerance;
+  o.rounding_floor = st.rounding_floor;
   o.fail_on_unconverged = true;
   DualTimeSolver solver(*out.grid, res, bcs, q0, o);
   const NodeMap plunge = plunge_motion(Vec3(0.0, 1.0, 0.0), 0.1, 1.0 / st.t_end);
@@ -168,12 +186,7 @@ TEST(DualTimeOrder, VortexMach05PlungingGrid) {
 // here), a Δt-dependence that is not BDF2's truncation error. On 16² the measured orders
 // are 1.94 and 1.81, on 32² 1.95 and 1.92: the anomaly shrinks with the imbalance.
 TEST(DualTimeOrder, VortexMach005PreconditionedNewtonKrylov) {
-  Study st;
-  st.mach = 0.05;
-  st.precondition = true;
-  st.cells = 32;
-  st.inner = InnerSolver::newton_krylov;
-  order_study(st, "M0.05 preconditioned");
+  order_study(low_mach_study(0.05, false), "M0.05 preconditioned");
 }
 
 // Why Newton-Krylov at low Mach: on the first M = 0.05 step (16², Δt = T/16, cΔt/Δx
@@ -221,20 +234,37 @@ TEST(DualTimeOrder, NewtonKrylovConvergesWhereAdiStalls) {
                                             adi.drop(), 1e-6));
 }
 
-// OPEN (not passing yet, hence DISABLED_; run with --gtest_also_run_disabled_tests): at
-// M = 0.005 the Newton-Krylov steps converge too slowly: with 20 GMRES products per
-// Newton step the first step stalls at a drop of 3e-6 after 30 steps, with 60 products
-// at 1.3e-8 (first step) and 1.4e-5 (second) after 15 (rounding floor ~2e-9 relative).
-// With p ~ 1/(γM²) = 2.9e4 stored absolutely, a forward-difference J v keeps about 4
-// digits of the pressure-velocity coupling and GMRES misses its 1e-2 forcing tolerance.
-// A gauge pressure (p − p∞ as the unknown) is the known cure.
-TEST(DualTimeOrder, DISABLED_VortexMach0005PreconditionedLong) {
-  Study st;
-  st.mach = 0.005;
-  st.precondition = true;
-  st.cells = 32;
-  st.inner = InnerSolver::newton_krylov;
-  order_study(st, "M0.005 preconditioned");
+// M = 0.005: p ≈ 1/(γM²) = 2.9e4. Two things were needed beyond M 0.05 (measured on
+// the first step): the mean pressure/temperature mode, held in this periodic box only by
+// the physical-time term, is left by GMRES(20) with the ADI preconditioner (the mean
+// continuity residual stays at 2e-11 while its RMS falls to it), which the uniform-mode
+// coarse correction solves; and the residual's rounding level is set by the pressure
+// differences in the dissipation, ~ε p/(U_r h), 30-100× above the physical-time term's
+// (DualTimeSolver::rounding_floor measures it).
+TEST(DualTimeOrder, VortexMach0005PreconditionedCoarseCorrection) {
+  order_study(low_mach_study(0.005, true), "M0.005 preconditioned");
+}
+
+// Without the coarse correction the first M = 0.005 step does not converge in 30 Newton
+// steps (the mean mode above): the correction is what makes the study possible.
+TEST(DualTimeOrder, Mach0005FirstStepNeedsTheCoarseCorrection) {
+  EXPECT_THROW(solve(low_mach_study(0.005, false), 16), fsi::NumericalError);
+}
+
+// The rounding criterion is the level the inner iterations can reach, neither above it
+// nor far below: with only that criterion (relative 1e-15, absolute 0) the first step
+// converges at the default 2× the residual's one-rounding-unit response, and does not
+// at 0.1× in 30 Newton steps (measured levelling off at 0.45-0.7×), at M 0.05 and 0.005.
+TEST(DualTimeOrder, RoundingFloorIsTheAttainableLevel) {
+  for (double mach : {0.05, 0.005}) {
+    Study st = low_mach_study(mach, true);
+    st.relative_tolerance = 1e-15;
+    st.absolute_tolerance = 0.0;
+    st.t_end = 0.4 / 16;  // one step of the order study's N = 16
+    EXPECT_NO_THROW(solve(st, 1)) << "M " << mach;
+    st.rounding_floor = 0.1;
+    EXPECT_THROW(solve(st, 1), fsi::NumericalError) << "M " << mach;
+  }
 }
 
 // Lagged interfaces in ADI change the inner iteration path, not the converged step:

@@ -109,3 +109,25 @@ TEST(FluidCaseInput, BadValuesAreNamed) {
   BoundaryConditions bcs(g, fs);
   EXPECT_THROW(apply_bc_tables(c, g, fs, bcs), fsi::InputError);
 }
+
+// [inner] keys reach DualTimeOptions (each set to a non-default value).
+TEST(FluidCaseInput, InnerKeysReachTheDualTimeOptions) {
+  fsi::CaseSchema s = schema();
+  declare_inner_keys(s);
+  const auto c = fsi::CaseFile::parse(std::string("[case]\ntype = \"any\"\n") + kCylinder + R"(
+[inner]
+solver = "newton_krylov"
+krylov_vectors = 12
+coarse_correction = true
+rounding_floor = 3.5
+pseudo_time_length = 0.25
+)",
+                                      "input.toml", s);
+  const DualTimeOptions o = read_dual_time_options(c, 0.1, "t");
+  EXPECT_EQ(o.inner_solver, InnerSolver::newton_krylov);
+  EXPECT_EQ(o.krylov.restart, 12);
+  EXPECT_TRUE(o.krylov.coarse_correction);
+  EXPECT_EQ(o.rounding_floor, 3.5);
+  EXPECT_EQ(o.pseudo_time_length, 0.25);
+  EXPECT_FALSE(DualTimeOptions{}.krylov.coarse_correction);  // off unless asked for
+}

@@ -2,9 +2,12 @@
 // they did not produce: a nonsymmetric convection-diffusion matrix solved by a sparse
 // LU (Eigen's SparseLU), GMRES's exact termination in n steps without preconditioning,
 // a one-step solve with the exact inverse as preconditioner, the forward-difference
-// Jacobian's first-order error, and pack/unpack round trips.
+// Jacobian's first-order error, pack/unpack round trips, and the uniform-mode coarse
+// correction on an operator with a weak mean mode built in closed form.
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+#include <Eigen/QR>
 #include <Eigen/SparseLU>
 
 #include <cmath>
@@ -147,4 +150,85 @@ TEST(NewtonKrylov, BadOptionsAreInputErrors) {
   o = {};
   o.tolerance = 1.0;
   EXPECT_THROW(validate(o), fsi::InputError);
+}
+
+// An operator with a weak uniform mode: J = S on the complement of Z (S symmetric with
+// eigenvalues in [1, 2]) and δ on span Z (the five uniform modes), as the mean pressure
+// of a closed low-Mach box. Built in closed form: J = (I − Π) S (I − Π) + δ Π, Π = Z (ZᵀZ)⁻¹ Zᵀ.
+struct WeakMeanModeOperator {
+  Eigen::MatrixXd j;
+  Eigen::MatrixXd z;
+  WeakMeanModeOperator(int cells, double delta) {
+    const int n = 5 * cells;
+    z = Eigen::MatrixXd::Zero(n, 5);
+    for (int c = 0; c < cells; ++c) z.block(5 * c, 0, 5, 5).setIdentity();
+    const Eigen::MatrixXd pi = z * z.transpose() / cells;  // ZᵀZ = N I
+    std::srand(7);
+    const Eigen::MatrixXd a = Eigen::MatrixXd::Random(n, n);
+    const Eigen::MatrixXd q = a.householderQr().householderQ();
+    const Eigen::VectorXd lam = Eigen::VectorXd::LinSpaced(n, 1.0, 2.0);
+    const Eigen::MatrixXd s = q * lam.asDiagonal() * q.transpose();
+    const Eigen::MatrixXd id = Eigen::MatrixXd::Identity(n, n);
+    j = (id - pi) * s * (id - pi) + delta * pi;
+  }
+};
+
+// The correction solves the Galerkin problem on span Z: Zᵀ J (Z E⁺ Zᵀ r) = Zᵀ r for any
+// r (here E regular), to rounding (E's condition ~ 1/δ times ε).
+TEST(NewtonKrylov, UniformModeCorrectionSolvesTheCoarseProblem) {
+  const WeakMeanModeOperator op(12, 1e-3);
+  const Eigen::Index n = op.j.rows();
+  UniformModeCorrection corr;
+  KrylovVector y = KrylovVector::Zero(n);
+  corr.add_to(KrylovVector::Ones(n), y);  // before build: no-op
+  EXPECT_EQ(y.norm(), 0.0);
+  corr.build(n, [&](const KrylovVector& v, KrylovVector& out) { out = op.j * v; });
+  ASSERT_TRUE(corr.built());
+  // E = Zᵀ J Z = δ N I for this operator
+  EXPECT_NEAR((corr.coarse_operator() - 1e-3 * 12 * Mat5::Identity()).norm(), 0.0, 1e-12);
+  std::srand(3);
+  const KrylovVector r = KrylovVector::Random(n);
+  corr.add_to(r, y);
+  const Vec5 lhs = op.z.transpose() * (op.j * y), rhs = op.z.transpose() * r;
+  EXPECT_TRUE(fsi::testing::report_at_most("uniform-mode correction", "|Z^T J y - Z^T r| / |Z^T r|",
+                                           (lhs - rhs).norm() / rhs.norm(), 1e-10));
+  EXPECT_THROW(corr.build(7, [](const KrylovVector&, KrylovVector&) {}), fsi::InputError);
+}
+
+// GMRES(10) with an identity preconditioner cannot resolve an eigenvalue δ = 1e-8 next
+// to a spectrum in [1, 2] (a degree-10 residual polynomial with p(0) = 1, p(δ) ≈ 0 is
+// ~1/δ on [1, 2]), with the coarse correction it converges: the additive two-level
+// preconditioner lifts that eigenvalue to 1 + δ.
+TEST(NewtonKrylov, UniformModeCorrectionRescuesGmresFromAWeakMeanMode) {
+  const WeakMeanModeOperator op(12, 1e-8);
+  const Eigen::Index n = op.j.rows();
+  const LinearAction apply = [&](const KrylovVector& v, KrylovVector& out) { out = op.j * v; };
+  std::srand(5);
+  const KrylovVector b = KrylovVector::Random(n);
+  KrylovOptions o;
+  o.restart = o.max_iterations = 10;
+  o.tolerance = 1e-8;
+  KrylovVector x = KrylovVector::Zero(n);
+  const KrylovReport plain = solve_gmres(
+      n, apply, [](const KrylovVector& v, KrylovVector& out) { out = v; }, b, x, o);
+  UniformModeCorrection corr;
+  corr.build(n, apply);
+  KrylovVector xc = KrylovVector::Zero(n);
+  const KrylovReport coarse = solve_gmres(
+      n, apply,
+      [&](const KrylovVector& v, KrylovVector& out) {
+        out = v;
+        corr.add_to(v, out);
+      },
+      b, xc, o);
+  fsi::testing::report("GMRES(10), weak mean mode", "relative error without the correction",
+                       plain.relative_error, 0.0, true);
+  EXPECT_FALSE(plain.converged);
+  EXPECT_TRUE(coarse.converged);
+  // GMRES's estimate is ‖M⁻¹(b − Jx)‖ ≤ 1e-8 ‖M⁻¹b‖ with M⁻¹J = J + Π symmetric with
+  // eigenvalues in [1, 2] ∪ {1 + δ}: the error against a dense LU solve is then within
+  // 1e-8 × cond(M⁻¹J) ≤ 2e-8 of the solution (bound 1e-7 for rounding in the 1/δ parts).
+  const KrylovVector exact = op.j.partialPivLu().solve(b);
+  EXPECT_TRUE(fsi::testing::report_at_most("GMRES(10) + coarse correction", "|x - x_LU| / |x_LU|",
+                                           (xc - exact).norm() / exact.norm(), 1e-7));
 }
