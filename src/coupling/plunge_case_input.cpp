@@ -181,9 +181,10 @@ std::uint64_t plunge_fingerprint(const CaseFile& c, const PlungeInput& in, const
   for (double x : {fo.dt, fo.relative_tolerance, fo.absolute_tolerance, fo.cfl, fo.cfl_start,
                    fo.krylov.tolerance, fo.rounding_floor, fo.pseudo_time_length})
     h.real(x);
-  for (int x : {fo.max_inner, fo.cfl_ramp, static_cast<int>(fo.bdf1_first_step),
-                static_cast<int>(fo.inner_solver), fo.krylov.restart,
-                static_cast<int>(fo.relative_to_step_start), static_cast<int>(fo.krylov.coarse_correction)})
+  for (int x :
+       {fo.max_inner, fo.cfl_ramp, static_cast<int>(fo.bdf1_first_step), static_cast<int>(fo.inner_solver),
+        fo.krylov.restart, static_cast<int>(fo.relative_to_step_start),
+        static_cast<int>(fo.krylov.coarse_correction), fo.line_search})
     h.integer(x);
   for (const auto& blk : grid.blocks()) {
     h.integer(blk.ni());

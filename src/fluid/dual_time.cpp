@@ -30,6 +30,8 @@ void validate(const DualTimeOptions& o) {
     bad(fmt::format("cfl_start = {}: must be finite and > 0", o.cfl_start));
   if (o.cfl_ramp < 0) bad(fmt::format("cfl_ramp = {}: must be >= 0", o.cfl_ramp));
   if (o.inner_solver == InnerSolver::newton_krylov) validate(o.krylov);
+  if (o.line_search < 0 || o.line_search > 20)
+    bad(fmt::format("line_search = {}: must be in [0, 20] halvings", o.line_search));
   if (!(o.rounding_floor >= 0.0) || !std::isfinite(o.rounding_floor))
     bad(fmt::format("rounding_floor = {}: must be finite and >= 0", o.rounding_floor));
   if (!(o.pseudo_time_length >= 0.0) || !std::isfinite(o.pseudo_time_length))
@@ -207,6 +209,7 @@ StepReport DualTimeSolver::iterate() {
   const double time_coefficient = bdf(rep.order).a2 / options_.dt;
   // Pseudo-time floor U_r,τ ≥ L/(πΔt) (Venkateswaran & Merkle 1995; preconditioner.hpp).
   const double ur_floor = options_.pseudo_time_length / (std::numbers::pi * options_.dt);
+  backtracks_ = 0;
   auto fail = [&](const CellLocation& loc, int it, const std::string& what) {
     q_ = q_n_;  // the trial restarts from the committed state
     throw NumericalError(
@@ -224,6 +227,10 @@ StepReport DualTimeSolver::iterate() {
     }
     if (auto bad = r_.find_non_finite(grid_)) fail(*bad, it, "non-finite residual");
     const Vec5 l2 = residual_norms(grid_, r_).l2;
+    if (it > 0 && backtrack_newton_update(l2, rep)) {
+      --it;  // the same inner iteration again, from the shortened update
+      continue;
+    }
     if (it == 0) {
       rep.first = l2;
       rep.rounding_floor = rounding_floor(r_);
@@ -263,7 +270,8 @@ StepReport DualTimeSolver::iterate() {
   log::info("{} step {} t = {:.6g} (BDF{}): {} inner iterations{}, residual drop {:.3e}{}", options_.label,
             rep.step, rep.time, static_cast<int>(rep.order), rep.inner_iterations,
             options_.inner_solver == InnerSolver::newton_krylov
-                ? fmt::format(" ({} GMRES products)", rep.krylov_iterations)
+                ? fmt::format(" ({} GMRES products{})", rep.krylov_iterations,
+                              rep.backtracks > 0 ? fmt::format(", {} halved updates", rep.backtracks) : "")
                 : std::string(),
             rep.drop(), rep.converged ? "" : " (NOT converged)");
   if (!rep.converged) {
@@ -336,6 +344,43 @@ void DualTimeSolver::restore(const DualTimeState& s) {
   motion_.set_trial_at_rest(options_.dt, trial_order());
   geometry_moved_ = true;  // the metrics changed: rebuild what depends on them
   refresh_geometry(true);
+}
+
+// Backtracking on the Newton update (Dennis & Schnabel 1996 §6.3, step halving): the
+// merit is Σ_e (l2_e / reference_e)², the relative criterion's measure (momentum against
+// the largest first momentum residual). If the update just applied raised it, half of
+// that update is taken back (dq_ holds the update as applied) and the caller evaluates
+// R* again, at most options_.line_search times per Newton step; then the shortest update
+// is kept. Why: with GMRES close to an exact solve (40 vectors at M 0.02-0.05 on the wing
+// section) the undamped Newton step overshoots in the first steps, and the next ADI
+// factorisation meets a singular pivot; halving it keeps those runs going
+// (validation/heathcote/plunge_section.md).
+bool DualTimeSolver::backtrack_newton_update(const Vec5& l2, StepReport& rep) {
+  if (options_.inner_solver != InnerSolver::newton_krylov || options_.line_search == 0) return false;
+  const Vec5& ref = *step_reference_;
+  const double momentum = ref.segment<3>(1).maxCoeff();
+  auto merit = [&](const Vec5& v) {
+    double m = 0.0;
+    for (int e = 0; e < 5; ++e) {
+      const double f = e >= 1 && e <= 3 ? momentum : ref[e];
+      if (f > 0.0) m += (v[e] / f) * (v[e] / f);
+    }
+    return m;
+  };
+  if (!(merit(l2) > merit(rep.last)) || backtracks_ >= options_.line_search) {
+    backtracks_ = 0;
+    return false;
+  }
+  ++backtracks_;
+  ++rep.backtracks;
+  for_each_real_cell(grid_, [&](int b, int, int, int, std::ptrdiff_t c) {
+    auto d = cell_q(dq_.block(b), c);
+    d *= 0.5;
+    cell_q(q_.block(b), c) -= d;
+  });
+  log::debug("{} step {}: Newton update halved ({} of {}), merit {:.3e} -> {:.3e}", options_.label, rep.step,
+             backtracks_, options_.line_search, merit(rep.last), merit(l2));
+  return true;
 }
 
 void DualTimeSolver::allocate_work_fields() {
@@ -459,6 +504,7 @@ int DualTimeSolver::newton_krylov_update(double time_coefficient, double ur_floo
     if (d[kP] < -0.5 * qc[kP]) s = std::min(s, -0.5 * qc[kP] / d[kP]);
     if (d[kT] < -0.5 * qc[kT]) s = std::min(s, -0.5 * qc[kT] / d[kT]);
     qc += s * d;
+    cell_q(dq_.block(b), c) = s * d;  // the applied update (line search)
   });
   return kr.iterations;
 }

@@ -89,6 +89,9 @@ struct DualTimeOptions {
   /// GMRES controls of the newton_krylov inner solver (restart, products per Newton
   /// step, forcing tolerance); unused by adi.
   KrylovOptions krylov;
+  /// newton_krylov: halvings of a Newton update that raised the residual merit, at most
+  /// this many per Newton step (≥ 0; 0: none, every update taken in full).
+  int line_search = 0;
   /// Relative criterion against the first residual of the step's first iterate() call
   /// (kept until commit) instead of each call's own: a coupling sub-iteration redoes the
   /// step warm-started from the previous one, whose small first residual would make a
@@ -109,6 +112,7 @@ struct StepReport {
   BdfOrder order = BdfOrder::bdf2;
   int inner_iterations = 0;   ///< ADI iterations (adi) or Newton steps (newton_krylov) done
   int krylov_iterations = 0;  ///< GMRES matrix-vector products in all (newton_krylov)
+  int backtracks = 0;         ///< Newton updates halved by the line search (newton_krylov)
   bool converged = false;
   Vec5 first = Vec5::Zero();           ///< L2 of R*/V per equation before the first inner iteration
   Vec5 last = Vec5::Zero();            ///< ... after the last one
@@ -187,6 +191,7 @@ class DualTimeSolver {
  private:
   void refresh_geometry(bool metrics_changed);
   Vec5 rounding_floor(const FlowField& r);
+  bool backtrack_newton_update(const Vec5& l2, StepReport& rep);
   void allocate_work_fields();  // qp_, rp_, dq_ on first use
   // One Newton-Krylov update of q_ from r_ = R*(q_); returns the GMRES products used.
   int newton_krylov_update(double time_coefficient, double ur_floor);
@@ -207,6 +212,7 @@ class DualTimeSolver {
   FlowField qp_, rp_, dq_;  // newton_krylov and rounding_floor work: perturbed state, its R*, ADI output
   StateSource state_source_;
   bool geometry_moved_ = false;         // the grid has moved at some step (metrics-derived data to refresh)
+  int backtracks_ = 0;                  // halvings of the current Newton update
   std::optional<Vec5> step_reference_;  // relative_to_step_start: first residual of the step
 };
 

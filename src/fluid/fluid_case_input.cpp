@@ -415,6 +415,11 @@ void declare_inner_keys(CaseSchema& s) {
                  "periodic domains at low Mach, where the mean pressure is held only by the physical-time "
                  "term; 5 more residuals per Newton step)",
                  false));
+  s.add(integer_key("inner.line_search",
+                    "newton_krylov: halvings of a Newton update that raised the residual, per Newton step "
+                    "(0: none; 3 keeps 40-vector GMRES runs on the wing section from diverging)",
+                    0))
+      .range(0, 20);
   s.add(real_key("inner.rounding_floor",
                  "an equation has also converged at this multiple of its residual's change under a "
                  "one-rounding-unit change of the state (0: off)",
@@ -450,6 +455,7 @@ DualTimeOptions read_dual_time_options(const CaseFile& c, double dt, const std::
   o.krylov.restart = o.krylov.max_iterations = static_cast<int>(c.integer("inner.krylov_vectors"));
   o.krylov.tolerance = c.real("inner.krylov_tolerance");
   o.krylov.coarse_correction = c.boolean("inner.coarse_correction");
+  o.line_search = static_cast<int>(c.integer("inner.line_search"));
   o.rounding_floor = c.real("inner.rounding_floor");
   o.pseudo_time_length = c.real("inner.pseudo_time_length");
   o.fail_on_unconverged = c.boolean("inner.fail_on_unconverged");

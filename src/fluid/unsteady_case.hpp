@@ -6,7 +6,8 @@
 //   [time]   dt | steps_per_period (of motion.frequency); steps | periods
 //   [inner]  max_iterations, relative_tolerance, absolute_tolerance, rounding_floor, cfl,
 //            cfl_start, cfl_ramp, bdf1_first_step, fail_on_unconverged, solver = adi |
-//            newton_krylov, krylov_vectors, krylov_tolerance, coarse_correction, pseudo_time_length
+//            newton_krylov, krylov_vectors, krylov_tolerance, coarse_correction, line_search,
+//            pseudo_time_length
 //   [motion] type = none | plunge | pitch | deformation; amplitude, frequency, phase,
 //            direction, pivot, axis (plunge z0 sin(2πft + φ) along direction; pitch
 //            α0 sin(2πft + φ) about axis through pivot; deformation: the analytic

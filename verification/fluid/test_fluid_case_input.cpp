@@ -119,6 +119,7 @@ TEST(FluidCaseInput, InnerKeysReachTheDualTimeOptions) {
 solver = "newton_krylov"
 krylov_vectors = 12
 coarse_correction = true
+line_search = 3
 rounding_floor = 3.5
 pseudo_time_length = 0.25
 )",
@@ -127,6 +128,7 @@ pseudo_time_length = 0.25
   EXPECT_EQ(o.inner_solver, InnerSolver::newton_krylov);
   EXPECT_EQ(o.krylov.restart, 12);
   EXPECT_TRUE(o.krylov.coarse_correction);
+  EXPECT_EQ(o.line_search, 3);
   EXPECT_EQ(o.rounding_floor, 3.5);
   EXPECT_EQ(o.pseudo_time_length, 0.25);
   EXPECT_FALSE(DualTimeOptions{}.krylov.coarse_correction);  // off unless asked for

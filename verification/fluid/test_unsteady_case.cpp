@@ -1,7 +1,8 @@
 // The fluid_unsteady case: restart bit for bit (2N steps = N + restart + N, identical
 // bytes), distinct checkpoint errors (missing, truncated, corrupt, other version, other
 // case), and the named errors of bad input (dt <= 0, zero inner iterations, a motion
-// that inverts a cell), with nothing written on an input error.
+// that inverts a cell), with nothing written on an input error; the Newton-Krylov line
+// search on the wing section.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -217,4 +218,54 @@ TEST(UnsteadyCase, BadInputIsNamedAndWritesNothing) {
   EXPECT_NE(m.find("cell"), std::string::npos) << m;
   EXPECT_NE(m.find("step"), std::string::npos) << m;
   fs::remove_all(d);
+}
+
+// The Newton-Krylov line search (inner.line_search): on the wing section at M 0.05 with
+// 40 GMRES vectors (a near-exact Newton step) the full updates overshoot in the first
+// steps and step 2's ADI factorisation meets a singular pivot (measured: diverged at
+// inner iteration 9); halving the updates that raise the residual merit (at most 3 per
+// Newton step) carries the same three steps through, each converged.
+TEST(UnsteadyCase, LineSearchCarriesFortyVectorNewtonKrylovOnTheWingSection) {
+  const auto section = [](int line_search) {
+    return fmt::format(R"(
+[case]
+type = "fluid_unsteady"
+name = "section"
+[flow]
+mach = 0.05
+inviscid = true
+reference_length = 0.1
+[grid]
+generator = "wing_section"
+level = "coarse"
+depth = 0.1
+[time]
+steps_per_period = 64
+steps = 3
+[inner]
+solver = "newton_krylov"
+max_iterations = 20
+relative_tolerance = 1e-3
+cfl = 5.0
+cfl_start = 5.0
+krylov_vectors = 40
+line_search = {}
+[motion]
+type = "plunge"
+amplitude = 0.002
+frequency = 5.7932
+direction = [0.0, 0.0, 1.0]
+phase = 90.0
+[loads]
+patches = ["wing_upper", "wing_lower"]
+reference_area = 0.01
+reference_length = 0.1
+lift_direction = [0.0, 0.0, 1.0]
+)",
+                       line_search);
+  };
+  EXPECT_THROW(run(section(0), fresh("ls0")), fsi::NumericalError);
+  const UnsteadyCaseSummary s = run(section(3), fresh("ls3"));
+  EXPECT_EQ(s.steps, 3);
+  EXPECT_EQ(s.unconverged, 0);
 }
