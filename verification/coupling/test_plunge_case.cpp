@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -139,15 +140,25 @@ TEST(PlungeCase, ConvergesWithWaterUnitsAndRestartsBitForBit) {
     const double spurious = 1000.0 * 0.09 / (1.4 * 0.05 * 0.05) * 0.0822 * 0.01;
     EXPECT_LT(std::abs(r[col("Fy")]), 0.01 * spurious) << "step " << r[col("step")];
   }
-  // The summary's wet-mode estimate reproduces its own amplitude ratio and phase lag
-  // through the forward single-mode model (units Hz, lag sign), or is 0 where the model
-  // has no solution (3 steps from rest are a transient, not a periodic response).
+  // The summary's wet-mode estimate is the single-mode inversion of its own amplitude
+  // ratio and phase lag (units Hz, lag sign): the inversion run here on the summary's
+  // values decides whether an estimate exists (3 steps from rest are a transient, for
+  // which it may not) and, where it does, the forward model reproduces ratio and lag.
   std::vector<std::string> hsum;
   const auto summary = read_csv(full / "wing_summary.csv", hsum);
   ASSERT_EQ(summary.size(), 1u);
   const auto scol = [&](const std::string& name) { return fsi::testing::csv_column(hsum, name); };
   const auto& srow = summary[0];
-  if (srow[scol("wet_frequency_hz_estimate")] > 0.0) {
+  const auto expected = fsi::structure::modal_estimate_from_transmissibility(
+      std::polar(srow[scol("tip_amplitude_ratio")],
+                 -srow[scol("tip_phase_lag_deg")] * std::numbers::pi / 180.0),
+      fsi::structure::kUniformCantileverParticipation);
+  EXPECT_EQ(expected.valid, srow[scol("wet_frequency_hz_estimate")] > 0.0);
+  if (expected.valid) {
+    // the CSV's 17 significant digits, through the inversion's conditioning: 1e-9 relative
+    EXPECT_NEAR(srow[scol("wet_frequency_hz_estimate")],
+                srow[scol("frequency_hz")] / expected.frequency_ratio,
+                1e-9 * srow[scol("wet_frequency_hz_estimate")]);
     const auto model = fsi::structure::base_excitation_transmissibility(
         srow[scol("frequency_hz")] / srow[scol("wet_frequency_hz_estimate")],
         srow[scol("wet_damping_ratio_estimate")], fsi::structure::kUniformCantileverParticipation);
