@@ -3,7 +3,8 @@
 // h0/c = 0.02) against Theodorsen's lift and Garrick's power (fluid/theodorsen.hpp).
 // Label `long` (about 40 min on one core): three reduced frequencies on the coarse
 // level with 64 steps per period, and at kG = 1.82 the step halved (128 per period)
-// and the medium level, into <build>/validation_out/plunge_section/<tag>/.
+// and the medium level, into <build>/validation_out/plunge_section/<tag>/; and the Mach
+// dependence at kG 1.82 (M 0.05, 0.02, 0.01; about 12 min more).
 //
 // Measured quantities over the last full period (4 periods run; the start-up transient
 // of the impulsive start decays within the first two): the first harmonic of C_L(t)
@@ -48,11 +49,16 @@ struct Config {
   double kg;
   int steps_per_period;
   std::string level;
+  double mach = 0.05;
+  // Mach study: smooth start (z = h0 cos ωt from rest, phase 90°) and the inner settings
+  // that converge M 0.01-0.05 (40 GMRES vectors with the line search; plunge_section.md).
+  bool mach_study = false;
 };
 
 struct Result {
   std::complex<double> lift;  // first harmonic: C_L ≈ Im(lift e^{iωt})
   double mean_power = 0.0;
+  std::vector<double> cl, ct;  // the last period's C_L(t), C_T(t)
 };
 
 Result run(const Config& cfg) {
@@ -63,6 +69,11 @@ Result run(const Config& cfg) {
   fsi::testing::set_value(text, "grid", "level", fmt::format("\"{}\"", cfg.level));
   fsi::testing::set_value(text, "case", "name", fmt::format("\"{}\"", cfg.tag));
   fsi::testing::set_value(text, "output", "vtk_every", "0");
+  fsi::testing::set_value(text, "flow", "mach", fmt::format("{}", cfg.mach));
+  if (cfg.mach_study) {  // keys the case file does not have, added after existing lines
+    fsi::testing::set_value(text, "motion", "direction", "[0.0, 0.0, 1.0]\nphase = 90.0");
+    fsi::testing::set_value(text, "inner", "cfl_start", "5.0\nkrylov_vectors = 40\nline_search = 3");
+  }
   fsi::CaseSchema schema;
   schema.add(fsi::string_key("case.type", "", std::nullopt, {"fluid_unsteady"})).required();
   schema.add(fsi::string_key("case.name", "", "case"));
@@ -74,17 +85,18 @@ Result run(const Config& cfg) {
     fsi::io::OutputDir out(dir);
     fsi::fluid::run_fluid_unsteady_case(c, out, false);
   }
-  // loads CSV: step, time, ..., C_L (column 10), ..., C_P (column 13)
+  // loads CSV: step, time, ..., C_L (column 10), ..., C_T (column 12), C_P (column 13)
   std::ifstream csv(dir / (cfg.tag + "_loads.csv"));
   std::string line;
   std::getline(csv, line);
-  std::vector<double> t, cl, cp;
+  std::vector<double> t, cl, ct, cp;
   while (std::getline(csv, line)) {
     std::stringstream ls(line);
     std::vector<double> r;
     for (std::string v; std::getline(ls, v, ',');) r.push_back(std::stod(v));
     t.push_back(r.at(1));
     cl.push_back(r.at(10));
+    ct.push_back(r.at(12));
     cp.push_back(r.at(13));
   }
   const int n = cfg.steps_per_period;
@@ -96,6 +108,8 @@ Result run(const Config& cfg) {
     a += 2.0 / n * cl[s] * std::cos(w * t[s]);
     b += 2.0 / n * cl[s] * std::sin(w * t[s]);
     res.mean_power += cp[s] / n;
+    res.cl.push_back(cl[s]);
+    res.ct.push_back(ct[s]);
   }
   res.lift = {b, a};  // Im((b + ia) e^{iωt}) = b sin ωt + a cos ωt
   return res;
@@ -136,4 +150,44 @@ TEST(PlungeSection, LiftAndPowerAgainstTheodorsenAndGarrick) {
                              std::abs(std::abs(r[3].lift) / a - 1.0), 0.02));
   EXPECT_TRUE(report_at_most("plunging section kG 1.82", "|amplitude(medium) / amplitude(coarse) - 1|",
                              std::abs(std::abs(r[4].lift) / a - 1.0), 0.04));
+}
+
+// Mach dependence of the low-Mach mapping (issue 11 item 4): kG 1.82 at M 0.05, 0.02 and
+// 0.01. The loads change by a compressibility effect of the acoustic reduced frequency
+// ωb/a = kG·M (0.091 at M 0.05): linearised compressible theory differs from the
+// incompressible one at O((kG·M)²), so the C_L amplitude should move as M², i.e. the
+// ratio of the changes 0.05→0.02 and 0.02→0.01 should be (0.05² − 0.02²)/(0.02² − 0.01²)
+// = 7 (observed exponent within 1.7-2.3: the inner tolerance 1e-3 moves the amplitude by
+// < 0.01 %, against a 0.02→0.01 change of 0.12 % measured); between M 0.02 and 0.01
+// the histories agree within 1 % of the C_L amplitude (measured 0.19 %).
+TEST(PlungeSection, MachDependenceIsQuadraticAndSmallBelowMach002) {
+  std::vector<Result> r;
+  for (double m : {0.05, 0.02, 0.01})
+    r.push_back(run(
+        {fmt::format("k182_m{:03d}", static_cast<int>(std::lround(m * 1000))), 1.82, 64, "coarse", m, true}));
+  const double a05 = std::abs(r[0].lift), a02 = std::abs(r[1].lift), a01 = std::abs(r[2].lift);
+  const double ratio = (a05 - a02) / (a02 - a01);
+  // exponent p with (0.05^p − 0.02^p)/(0.02^p − 0.01^p) = ratio, by bisection (monotone in p)
+  auto model = [](double p) {
+    return (std::pow(0.05, p) - std::pow(0.02, p)) / (std::pow(0.02, p) - std::pow(0.01, p));
+  };
+  double lo = 0.5, hi = 4.0;
+  for (int i = 0; i < 60; ++i) (model(0.5 * (lo + hi)) < ratio ? lo : hi) = 0.5 * (lo + hi);
+  const double p = 0.5 * (lo + hi);
+  for (std::size_t i = 0; i < r.size(); ++i)
+    fsi::testing::report("plunging section kG 1.82 Mach study", fmt::format("C_L amplitude, case {}", i),
+                         std::abs(r[i].lift), 0.0, true);
+  EXPECT_TRUE(
+      fsi::testing::report_at_least("plunging section kG 1.82", "exponent of the Mach dependence", p, 1.7));
+  EXPECT_TRUE(report_at_most("plunging section kG 1.82", "exponent of the Mach dependence", p, 2.3));
+  double amp = 0.0, dcl = 0.0, dct = 0.0;
+  for (std::size_t s = 0; s < r[1].cl.size(); ++s) {
+    amp = std::max(amp, std::abs(r[1].cl[s]));
+    dcl = std::max(dcl, std::abs(r[1].cl[s] - r[2].cl[s]));
+    dct = std::max(dct, std::abs(r[1].ct[s] - r[2].ct[s]));
+  }
+  EXPECT_TRUE(report_at_most("plunging section kG 1.82", "max |C_L(M 0.02) - C_L(M 0.01)| / C_L amplitude",
+                             dcl / amp, 0.01));
+  EXPECT_TRUE(report_at_most("plunging section kG 1.82", "max |C_T(M 0.02) - C_T(M 0.01)| / C_L amplitude",
+                             dct / amp, 0.01));
 }
