@@ -151,7 +151,9 @@ void BM_GridMotionRefresh(benchmark::State& state) {
 }
 
 void sizes(benchmark::internal::Benchmark* b) {
-  for (int t : {1, 2}) b->Args({64, t});
+  // 64³ = 262,144 cells and 74³ = 405,224 (the issue's ~400k, the seed grid's size class)
+  for (int n : {64, 74})
+    for (int t : {1, 2}) b->Args({n, t});
   b->ArgNames({"n", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
 }
 

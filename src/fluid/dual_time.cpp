@@ -383,11 +383,12 @@ bool DualTimeSolver::backtrack_newton_update(const Vec5& l2, StepReport& rep) {
   return true;
 }
 
-void DualTimeSolver::allocate_work_fields() {
-  if (qp_.block_count() != 0) return;
-  qp_ = q_;
-  rp_ = q_;
-  dq_ = q_;
+void DualTimeSolver::allocate_work_fields(bool with_update) {
+  if (qp_.block_count() == 0) {
+    qp_ = q_;
+    rp_ = q_;
+  }
+  if (with_update && dq_.block_count() == 0) dq_ = q_;
 }
 
 // Per equation: rounding_floor × L2 of ΔR*/V, ΔR* = R*(q ⊙ (1 + ε s)) − R*(q) for a
@@ -402,7 +403,7 @@ void DualTimeSolver::allocate_work_fields() {
 // accepts them there; `r` holds R*(q_) on entry and is left unchanged.
 Vec5 DualTimeSolver::rounding_floor(const FlowField& r) {
   if (!(options_.rounding_floor > 0.0)) return Vec5::Zero();
-  allocate_work_fields();
+  allocate_work_fields(false);
   constexpr double eps = std::numeric_limits<double>::epsilon();
   for_each_real_cell(grid_, [&](int b, int i, int j, int k, std::ptrdiff_t c) {
     auto qp = cell_q(qp_.block(b), c);
@@ -437,7 +438,7 @@ Vec5 DualTimeSolver::rounding_floor(const FlowField& r) {
 // the positivity safeguard of the ADI update.
 int DualTimeSolver::newton_krylov_update(double time_coefficient, double ur_floor) {
   const Eigen::Index n = real_cell_unknowns(grid_);
-  allocate_work_fields();
+  allocate_work_fields(true);
   KrylovVector x0, r0;
   pack_real_cells(grid_, q_, x0);
   pack_real_cells(grid_, r_, r0);

@@ -192,7 +192,7 @@ class DualTimeSolver {
   void refresh_geometry(bool metrics_changed);
   Vec5 rounding_floor(const FlowField& r);
   bool backtrack_newton_update(const Vec5& l2, StepReport& rep);
-  void allocate_work_fields();  // qp_, rp_, dq_ on first use
+  void allocate_work_fields(bool with_update);  // qp_, rp_ (and dq_) on first use
   // One Newton-Krylov update of q_ from r_ = R*(q_); returns the GMRES products used.
   int newton_krylov_update(double time_coefficient, double ur_floor);
   void store_committed_sums();
