@@ -4,7 +4,8 @@
 // Label `long` (about 40 min on one core): three reduced frequencies on the coarse
 // level with 64 steps per period, and at kG = 1.82 the step halved (128 per period)
 // and the medium level, into <build>/validation_out/plunge_section/<tag>/; and the Mach
-// dependence at kG 1.82 (M 0.05, 0.02, 0.01; about 12 min more).
+// dependence at kG 1.82 (M 0.05, 0.02, 0.01; about 11 min more); and the section at the
+// Heathcote amplitude in laminar flow on two grids and two steps (about 17 min more).
 //
 // Measured quantities over the last full period (4 periods run; the start-up transient
 // of the impulsive start decays within the first two): the first harmonic of C_L(t)
@@ -21,6 +22,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <filesystem>
@@ -53,12 +55,15 @@ struct Config {
   // Mach study: smooth start (z = h0 cos ωt from rest, phase 90°) and the inner settings
   // that converge M 0.01-0.05 (40 GMRES vectors with the line search; plunge_section.md).
   bool mach_study = false;
+  // Heathcote amplitude in laminar flow: Re 3e4, h0/c 0.175, smooth start.
+  bool viscous_heathcote = false;
 };
 
 struct Result {
   std::complex<double> lift;  // first harmonic: C_L ≈ Im(lift e^{iωt})
   double mean_power = 0.0;
-  std::vector<double> cl, ct;  // the last period's C_L(t), C_T(t)
+  std::vector<double> cl, ct;         // the last period's C_L(t), C_T(t)
+  double previous_mean_thrust = 0.0;  // mean C_T of the period before the last
 };
 
 Result run(const Config& cfg) {
@@ -70,6 +75,11 @@ Result run(const Config& cfg) {
   fsi::testing::set_value(text, "case", "name", fmt::format("\"{}\"", cfg.tag));
   fsi::testing::set_value(text, "output", "vtk_every", "0");
   fsi::testing::set_value(text, "flow", "mach", fmt::format("{}", cfg.mach));
+  if (cfg.viscous_heathcote) {
+    fsi::testing::set_value(text, "flow", "inviscid", "false\nreynolds = 3.0e4");
+    fsi::testing::set_value(text, "motion", "amplitude", "0.0175");
+    fsi::testing::set_value(text, "motion", "direction", "[0.0, 0.0, 1.0]\nphase = 90.0");
+  }
   if (cfg.mach_study) {  // keys the case file does not have, added after existing lines
     fsi::testing::set_value(text, "motion", "direction", "[0.0, 0.0, 1.0]\nphase = 90.0");
     fsi::testing::set_value(text, "inner", "cfl_start", "5.0\nkrylov_vectors = 40\nline_search = 3");
@@ -110,6 +120,7 @@ Result run(const Config& cfg) {
     res.mean_power += cp[s] / n;
     res.cl.push_back(cl[s]);
     res.ct.push_back(ct[s]);
+    res.previous_mean_thrust += ct[s - static_cast<std::size_t>(n)] / n;
   }
   res.lift = {b, a};  // Im((b + ia) e^{iωt}) = b sin ωt + a cos ωt
   return res;
@@ -190,4 +201,49 @@ TEST(PlungeSection, MachDependenceIsQuadraticAndSmallBelowMach002) {
                              dcl / amp, 0.01));
   EXPECT_TRUE(report_at_most("plunging section kG 1.82", "max |C_T(M 0.02) - C_T(M 0.01)| / C_L amplitude",
                              dct / amp, 0.01));
+}
+
+// The section at the Heathcote amplitude in laminar flow (issue 11: 2D, Re 3e4, kG 1.82,
+// h0/c 0.175): mean C_T, C_T peak-to-peak and the C_L first harmonic on the coarse grid
+// at 100 and 200 steps per period and on the medium grid at 100 (smooth start, 4
+// periods, the last one). No fixed reference exists for these numbers (the experiment
+// reports the 3D wings); they are the grid and time-step convergence evidence, reported
+// with the differences (plunge_section.md). Asserted is the ordering of the error
+// sources the study resolves: the window is periodic (period-to-period change of mean C_T
+// ≤ 1 %) and the time step is not the limiting error (halving Δt moves mean C_T, its
+// peak-to-peak and |Ĉ_L| by ≤ 2 %, a fifth of the ~10 % the medium grid moves mean C_T;
+// measured 0.3 %, 0.2 %, 0.2 %). About 17 min on one core.
+TEST(PlungeSection, ViscousHeathcoteAmplitudeGridAndTimeStep) {
+  const std::vector<Config> configs = {{"visc_n100_coarse", 1.82, 100, "coarse", 0.05, false, true},
+                                       {"visc_n200_coarse", 1.82, 200, "coarse", 0.05, false, true},
+                                       {"visc_n100_medium", 1.82, 100, "medium", 0.05, false, true}};
+  std::vector<Result> r;
+  std::vector<double> thrust, p2p;
+  for (const auto& cfg : configs) {
+    r.push_back(run(cfg));
+    const auto& ct = r.back().ct;
+    double mean = 0.0;
+    for (double v : ct) mean += v / static_cast<double>(ct.size());
+    thrust.push_back(mean);
+    p2p.push_back(*std::max_element(ct.begin(), ct.end()) - *std::min_element(ct.begin(), ct.end()));
+    const std::string name = fmt::format("viscous section {}", cfg.tag);
+    fsi::testing::report(name, "mean C_T", mean, 0.0, true);
+    fsi::testing::report(name, "C_T peak-to-peak", p2p.back(), 0.0, true);
+    fsi::testing::report(name, "|C_L first harmonic|", std::abs(r.back().lift), 0.0, true);
+    fsi::testing::report(name, "C_L phase deg", phase_deg(r.back().lift), 0.0, true);
+    fsi::testing::report(name, "mean C_P", r.back().mean_power, 0.0, true);
+    EXPECT_TRUE(report_at_most(name, "|period-to-period change of mean C_T| / mean C_T",
+                               std::abs(mean - r.back().previous_mean_thrust) / std::abs(mean), 0.01));
+  }
+  const std::string name = "viscous section kG 1.82";
+  EXPECT_TRUE(report_at_most(name, "|mean C_T(n200) / mean C_T(n100) - 1|",
+                             std::abs(thrust[1] / thrust[0] - 1.0), 0.02));
+  EXPECT_TRUE(
+      report_at_most(name, "|C_T p2p(n200) / C_T p2p(n100) - 1|", std::abs(p2p[1] / p2p[0] - 1.0), 0.02));
+  EXPECT_TRUE(report_at_most(name, "||C_L1|(n200) / |C_L1|(n100) - 1|",
+                             std::abs(std::abs(r[1].lift) / std::abs(r[0].lift) - 1.0), 0.02));
+  fsi::testing::report(name, "mean C_T(medium) / mean C_T(coarse) - 1", thrust[2] / thrust[0] - 1.0, 0.0,
+                       true);
+  fsi::testing::report(name, "|C_L1|(medium) / |C_L1|(coarse) - 1",
+                       std::abs(r[2].lift) / std::abs(r[0].lift) - 1.0, 0.0, true);
 }
