@@ -424,7 +424,10 @@ PlungeRunSummary run_one(const CaseFile& c, const PlungeInput& in, const PlungeP
   for (const auto& r : rows) {
     subs.push_back(r[15]);
     if (r[17] == 0.0) ++sum.unconverged_steps;
-    if (r[1] < fit_start - 1e-9 * p.dt) continue;
+    // The window (t_end − fit_periods/f, t_end]: exactly fit_periods × steps_per_period
+    // samples; the step at the window's start is the previous period's last (counting
+    // it too weighted one phase twice: −0.9 % in the highly flexible wing's mean C_T).
+    if (r[1] <= fit_start + 1e-9 * p.dt) continue;
     ts.push_back(r[1]);
     zroot.push_back(r[2]);
     ztip.push_back(r[3]);

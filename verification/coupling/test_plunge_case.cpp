@@ -149,6 +149,18 @@ TEST(PlungeCase, ConvergesWithWaterUnitsAndRestartsBitForBit) {
   ASSERT_EQ(summary.size(), 1u);
   const auto scol = [&](const std::string& name) { return fsi::testing::csv_column(hsum, name); };
   const auto& srow = summary[0];
+  // mean C_T over the fit window (t_end − 0.125/f, t_end] (response.periods = 0.125, 16
+  // steps per period): the last two steps exactly, not the one before them too
+  const double f = 1.82 * 0.3 / (std::numbers::pi * 0.1), t_end = rows.back()[col("time")];
+  double sum_ct = 0.0;
+  int in_window = 0;
+  for (const auto& r : rows)
+    if (r[col("time")] > t_end - 0.125 / f + 1e-9) {
+      sum_ct += r[col("C_T")];
+      ++in_window;
+    }
+  EXPECT_EQ(in_window, 2);
+  EXPECT_NEAR(srow[scol("mean_C_T")], sum_ct / in_window, 1e-12 * std::abs(sum_ct));
   const auto expected = fsi::structure::modal_estimate_from_transmissibility(
       std::polar(srow[scol("tip_amplitude_ratio")],
                  -srow[scol("tip_phase_lag_deg")] * std::numbers::pi / 180.0),
