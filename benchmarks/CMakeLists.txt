@@ -21,14 +21,16 @@ fsi_add_benchmark(bench_mesh_deformation SOURCES bench_mesh_deformation.cpp LIBS
 
 # Smoke test of every program (label `regression`): the quick set of each runs
 # for one iteration (min time 0), so a benchmark that no longer builds, crashes
-# or throws is found by ctest. No timing is asserted.
+# or throws is found by ctest. No timing is asserted. The timeout is a hang guard: the
+# 64³ dual-time set took over 120 s (measured) while two long runs shared the two
+# cores, so 600 s.
 file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/quick.txt _quick REGEX "^[a-z]")
 set(_covered "")
 foreach(_line IN LISTS _quick)
   string(REGEX MATCH "^([a-z_0-9]+) +(.+)$" _m "${_line}")
   set(_prog ${CMAKE_MATCH_1})
   add_test(NAME ${_prog}_runs COMMAND ${_prog} --benchmark_min_time=0 "--benchmark_filter=${CMAKE_MATCH_2}")
-  set_tests_properties(${_prog}_runs PROPERTIES LABELS "regression" TIMEOUT 120 ENVIRONMENT "OMP_NUM_THREADS=2")
+  set_tests_properties(${_prog}_runs PROPERTIES LABELS "regression" TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=2")
   list(APPEND _covered ${_prog})
 endforeach()
 get_property(_all DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)

@@ -4,8 +4,9 @@
 // weights, face speeds, wall velocities: DualTimeSolver::set_trial_grid). Viscous
 // (Re = 1e4), M = 0.1, Weiss-Smith preconditioning, far field on every face, the
 // smooth deformation x = X + A sin(2πt) sin(πX) sin(πY) sin(πZ)(1, 0.7, 0.5).
-// Arguments {n, threads}. Counters: ns_per_cell_inner (a step's time / (cells · 10)),
-// ns_per_cell (per step), bytes_per_cell (heap held by grid, solver and fields after
+// Arguments {n, threads}. Counters: per_cell_inner (a step's time / (cells · 10)),
+// per_cell (per step) — time counters, printed with their unit (e.g. 2.75us) and in
+// seconds in the JSON — bytes_per_cell (heap held by grid, solver and fields after
 // construction), bytes_per_cell_after_steps (also what the steps allocated on first use).
 // BM_NewtonKrylovStep: the same step with the newton_krylov inner solver, 2 Newton
 // steps of 5 GMRES products each (one product = a residual evaluation and an ADI
@@ -97,10 +98,10 @@ Problem& problem(int n, InnerSolver inner = InnerSolver::adi) {
 }
 
 void counters(benchmark::State& state, const Problem& p, double inner) {
-  state.counters["ns_per_cell"] = benchmark::Counter(
-      p.cells * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.counters["ns_per_cell_inner"] = benchmark::Counter(
-      p.cells * inner * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_cell"] = benchmark::Counter(
+      p.cells, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_cell_inner"] = benchmark::Counter(
+      p.cells * inner, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["cells"] = p.cells;
   state.counters["bytes_per_cell"] = static_cast<double>(p.bytes) / p.cells;
   state.counters["threads"] = static_cast<double>(state.range(1));

@@ -1,5 +1,6 @@
 // Fluid solver kernels: residual evaluation, one AF-ADI update and one full
-// pseudo-time iteration, in ns per cell, on a Cartesian box of n³ cells
+// pseudo-time iteration, time per cell (counter per_cell: printed with its unit, in
+// seconds in the JSON), on a Cartesian box of n³ cells
 // (64³ = 262 144 and 74³ = 405 224 cells), viscous (Re = 1e4), M = 0.1 with
 // Weiss-Smith preconditioning, MUSCL/van Albada, far field on every face, a
 // smooth perturbation of the free stream (so that no limiter branch is trivial).
@@ -86,8 +87,8 @@ Problem& problem(int n) {
 }
 
 void set_counters(benchmark::State& state, const Problem& p) {
-  state.counters["ns_per_cell"] = benchmark::Counter(
-      p.cells * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_cell"] = benchmark::Counter(
+      p.cells, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["cells"] = p.cells;
   state.counters["bytes_per_cell"] = static_cast<double>(p.bytes) / p.cells;
   state.counters["threads"] = static_cast<double>(state.range(1));

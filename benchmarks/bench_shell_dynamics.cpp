@@ -3,7 +3,9 @@
 // and 16× the elements: per step (predictor + Newton to convergence, the default
 // shell_dynamic tolerances) and its parts per Newton iteration (evaluation with
 // tangents, and the dynamic-tangent solve). Counters: Newton iterations per step,
-// CPU ms and µs per element per Newton iteration, minor page faults per step.
+// CPU time per Newton iteration and per element per Newton iteration (per_iteration,
+// per_element_iteration: printed with their unit, e.g. 16.4ms, in seconds in the
+// JSON), minor page faults per step.
 // Run with OMP_NUM_THREADS=1 for the single-thread figures of the README.
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -83,7 +85,7 @@ void BM_Evaluate(benchmark::State& state) {
   DynamicEvaluation ev;
   for (auto _ : state) s.problem->evaluate(c.q, c.v, c.a, c.time + s.dt, true, ev);
   state.counters["triangles"] = s.model->num_elements();
-  state.counters["us_per_element"] =
+  state.counters["per_element"] =
       benchmark::Counter(static_cast<double>(s.model->num_elements()),
                          benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
@@ -115,10 +117,10 @@ void BM_HhtStep(benchmark::State& state) {
   state.counters["page_faults_per_step"] = steps ? double(minor_faults() - faults0) / steps : 0.0;
   // Per Newton iteration (one evaluation with tangents + one solve; a step also
   // does one more evaluation, counted in): CPU time per step / iterations.
-  state.counters["ms_per_iteration"] = benchmark::Counter(
-      per_step * 1e-3, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.counters["us_per_element_iteration"] =
-      benchmark::Counter(per_step * s.model->num_elements() * 1e-6,
+  state.counters["per_iteration"] = benchmark::Counter(
+      per_step, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_element_iteration"] =
+      benchmark::Counter(per_step * s.model->num_elements(),
                          benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
