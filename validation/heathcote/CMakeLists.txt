@@ -18,3 +18,6 @@ fsi_add_test(validation_plunge_section SOURCES test_plunge_section.cpp LABELS va
 # (label long, about 2.5 min on one core).
 fsi_add_test(validation_fsi_accelerators SOURCES test_fsi_accelerators.cpp LABELS validation long TIMEOUT 1800
              LIBS fsi_coupling)
+# The rigid-wing sweep post-processor (rigid_sweep.py) on synthetic histories with known statistics.
+add_test(NAME rigid_sweep_script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_rigid_sweep.py)
+set_tests_properties(rigid_sweep_script PROPERTIES LABELS "unit" TIMEOUT 120)
