@@ -103,8 +103,12 @@ VecX FluidParticipant::solve(const VecX& x) {
   }
   solver_.set_trial_grid(nodes);  // throws NumericalError for an inverted cell
   lap(timings_.deformation);
+  solver_.reset_timings();
   report_ = solver_.iterate();
   lap(timings_.flow);
+  const fluid::DualTimeTimings& st = solver_.timings();
+  timings_.flow_residual += st.residual + st.jacobian_residual;
+  timings_.flow_preconditioner += st.local_time_step + st.preconditioner_factor + st.preconditioner_apply;
   // Wall loads of the converged trial on the moved faces.
   work_ = solver_.trial();
   solver_.unsteady_residual(work_, r_);

@@ -42,6 +42,12 @@ struct FluidTimings {
   double deformation = 0.0;  ///< RBF volume deformation and the new grid's metrics
   double flow = 0.0;         ///< the dual-time step (inner iterations)
   double loads = 0.0;        ///< wall fluxes of the converged trial and the totals
+  /// Parts of `flow` (fluid::DualTimeTimings): R* evaluations (the inner iterates' and
+  /// the Jacobian products'), and the AF-ADI preconditioner (local time steps,
+  /// factorisation, application); the rest of `flow` is GMRES's own work and the inner
+  /// loop's norms and tests.
+  double flow_residual = 0.0;
+  double flow_preconditioner = 0.0;
 };
 
 struct FluidParticipantOptions {

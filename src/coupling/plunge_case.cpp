@@ -344,7 +344,8 @@ PlungeRunSummary run_one(const CaseFile& c, const PlungeInput& in, const PlungeP
       const FluidTimings& ft = fluid_nd->timings();
       const double wall = seconds_since(step_start), shell_s = timed_structure.seconds();
       timing.push_back({static_cast<double>(n), wall, ft.flow, ft.deformation, ft.loads, ft.mapping, shell_s,
-                        wall - ft.flow - ft.deformation - ft.loads - ft.mapping - shell_s});
+                        wall - ft.flow - ft.deformation - ft.loads - ft.mapping - shell_s, ft.flow_residual,
+                        ft.flow_preconditioner});
     }
     const double t = static_cast<double>(n) * p.dt;
     const auto u = shell.displacements();
@@ -395,22 +396,25 @@ PlungeRunSummary run_one(const CaseFile& c, const PlungeInput& in, const PlungeP
     for (const auto& row : rows) csv.row(row);
   }
   {
-    io::CsvWriter csv(out.file(tag + "_timing.csv"),
-                      {"step", "wall_s", "fluid_flow_s", "fluid_deformation_s", "fluid_loads_s", "mapping_s",
-                       "shell_s", "coupling_other_s"});
-    std::vector<double> total(8, 0.0);
+    io::CsvWriter csv(
+        out.file(tag + "_timing.csv"),
+        {"step", "wall_s", "fluid_flow_s", "fluid_deformation_s", "fluid_loads_s", "mapping_s", "shell_s",
+         "coupling_other_s", "fluid_flow_residual_s", "fluid_flow_preconditioner_s"});
+    std::vector<double> total(10, 0.0);
     for (const auto& row : timing) {
       csv.row(row);
       for (std::size_t k = 1; k < row.size(); ++k) total[k] += row[k];
     }
     if (!timing.empty())
       log::info(
-          "{}: {} steps in {:.1f} s wall ({:.2f} s per step): fluid flow {:.1f} %, deformation {:.1f} %, "
-          "loads "
-          "{:.1f} %, mapping {:.1f} %, shell {:.1f} %, coupling and output {:.1f} %",
+          "{}: {} steps in {:.1f} s wall ({:.2f} s per step): fluid flow {:.1f} % (of which residuals "
+          "{:.1f} %, AF-ADI preconditioner {:.1f} %), deformation {:.1f} %, loads {:.1f} %, mapping {:.1f} "
+          "%, "
+          "shell {:.1f} %, coupling and output {:.1f} %",
           tag, timing.size(), total[1], total[1] / static_cast<double>(timing.size()),
-          100 * total[2] / total[1], 100 * total[3] / total[1], 100 * total[4] / total[1],
-          100 * total[5] / total[1], 100 * total[6] / total[1], 100 * total[7] / total[1]);
+          100 * total[2] / total[1], 100 * total[8] / total[1], 100 * total[9] / total[1],
+          100 * total[3] / total[1], 100 * total[4] / total[1], 100 * total[5] / total[1],
+          100 * total[6] / total[1], 100 * total[7] / total[1]);
   }
   std::vector<io::PvdWriter::Entry> flow, shell_entries;
   for (double s : series) {

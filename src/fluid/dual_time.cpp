@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -53,6 +54,22 @@ namespace {
 // ±1 from a hash of (block, i, j, k, variable) (the multiplicative constants of
 // Teschner et al. 2003's spatial hash): a fixed, irregular pattern, so that the rounding
 // floor is a function of the state alone (restarts stay bit for bit).
+// Adds the wall seconds of its scope to `total` (DualTimeTimings), also when the scope
+// is left by an exception.
+class ScopedSeconds {
+ public:
+  explicit ScopedSeconds(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  ~ScopedSeconds() {
+    total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  ScopedSeconds(const ScopedSeconds&) = delete;
+  ScopedSeconds& operator=(const ScopedSeconds&) = delete;
+
+ private:
+  double& total_;
+  std::chrono::steady_clock::time_point start_;
+};
+
 double rounding_sign(int b, int i, int j, int k, int e) {
   const std::uint32_t h =
       (static_cast<std::uint32_t>(i) * 73856093u) ^ (static_cast<std::uint32_t>(j) * 19349663u) ^
@@ -158,12 +175,18 @@ void DualTimeSolver::refresh_geometry(bool metrics_changed) {
 }
 
 void DualTimeSolver::set_trial_grid(const std::vector<std::vector<Vec3>>& nodes) {
+  const ScopedSeconds timer(timings_.grid);
   motion_.set_trial_nodes(nodes, options_.dt, trial_order());
   refresh_geometry(true);
 }
 
 void DualTimeSolver::set_trial_grid(const NodeMap& map) {
-  set_trial_grid(motion_.nodes_from_map(map, trial_time()));
+  std::vector<std::vector<Vec3>> nodes;
+  {
+    const ScopedSeconds timer(timings_.grid);
+    nodes = motion_.nodes_from_map(map, trial_time());
+  }
+  set_trial_grid(nodes);
 }
 
 // R* = (a2 V^{n+1} W(q) − a1 V^n W^n + a0 V^{n−1} W^{n−1})/Δt + R(q): seed eq. 1 with the
@@ -202,6 +225,7 @@ void DualTimeSolver::unsteady_residual(FlowField& q, FlowField& r) {
 }
 
 StepReport DualTimeSolver::iterate() {
+  const ScopedSeconds timer(timings_.iterate);
   StepReport rep;
   rep.step = step_ + 1;
   rep.time = trial_time();
@@ -221,6 +245,7 @@ StepReport DualTimeSolver::iterate() {
   auto where = [&]() { return q_.find_inadmissible(grid_).value_or(q_.fastest_cell(grid_)); };
   for (int it = 0;; ++it) {
     try {
+      const ScopedSeconds residual_timer(timings_.residual);
       unsteady_residual(q_, r_);
     } catch (const NumericalError& e) {
       fail(where(), it, std::string("residual evaluation failed (") + e.what() + ")");
@@ -255,12 +280,18 @@ StepReport DualTimeSolver::iterate() {
     }
     if (it >= options_.max_inner) break;
     try {
-      local_time_steps(residual_, q_, ramped_cfl(it, options_.cfl_start, options_.cfl, options_.cfl_ramp),
-                       dtau_, ur_floor);
-      if (options_.inner_solver == InnerSolver::adi)
+      {
+        const ScopedSeconds dt_timer(timings_.local_time_step);
+        local_time_steps(residual_, q_, ramped_cfl(it, options_.cfl_start, options_.cfl, options_.cfl_ramp),
+                         dtau_, ur_floor);
+      }
+      if (options_.inner_solver == InnerSolver::adi) {
+        const ScopedSeconds adi_timer(timings_.preconditioner_apply);
         adi_.step(q_, r_, dtau_, time_coefficient, ur_floor);
-      else
+      } else {
+        const ScopedSeconds krylov_timer(timings_.krylov);
         rep.krylov_iterations += newton_krylov_update(time_coefficient, ur_floor);
+      }
     } catch (const NumericalError& e) {
       fail(where(), it + 1, std::string("update failed (") + e.what() + ")");
     }
@@ -410,7 +441,10 @@ Vec5 DualTimeSolver::rounding_floor(const FlowField& r) {
     qp = cell_q(q_.block(b), c);
     for (int e = 0; e < 5; ++e) qp[e] *= 1.0 + rounding_sign(b, i, j, k, e) * eps;
   });
-  unsteady_residual(qp_, rp_);
+  {
+    const ScopedSeconds residual_timer(timings_.residual);
+    unsteady_residual(qp_, rp_);
+  }
   for_each_real_cell(grid_, [&](int b, int, int, int, std::ptrdiff_t c) {
     cell_q(rp_.block(b), c) -= cell_q(r.block(b), c);
   });
@@ -446,9 +480,13 @@ int DualTimeSolver::newton_krylov_update(double time_coefficient, double ur_floo
   // The preconditioner is one map for the whole Newton step (the ADI operator at q_,
   // with the residual's U_r and face speeds of R*(q_), just evaluated): factored once
   // here, each GMRES product then costs substitutions only (AdiSolver::factor).
-  adi_.factor(q_, dtau_, time_coefficient, ur_floor);
+  {
+    const ScopedSeconds factor_timer(timings_.preconditioner_factor);
+    adi_.factor(q_, dtau_, time_coefficient, ur_floor);
+  }
   auto precondition = [&](const KrylovVector& v, KrylovVector& out) {
     unpack_real_cells(grid_, -v, rp_);
+    const ScopedSeconds apply_timer(timings_.preconditioner_apply);
     adi_.apply_factored(rp_, dq_);
     pack_real_cells(grid_, dq_, out);
   };
@@ -475,6 +513,7 @@ int DualTimeSolver::newton_krylov_update(double time_coefficient, double ur_floo
     }
     unpack_real_cells(grid_, x0 + eps * v, qp_);
     try {
+      const ScopedSeconds residual_timer(timings_.jacobian_residual);
       unsteady_residual(qp_, rp_);
     } catch (const NumericalError&) {
       out.setConstant(n, std::numeric_limits<double>::quiet_NaN());
@@ -498,14 +537,14 @@ int DualTimeSolver::newton_krylov_update(double time_coefficient, double ur_floo
   // the residual evaluations above left the residual's U_r at perturbed states: restore it
   bcs_.apply(grid_, q_);
   residual_.update_reference_velocity(q_);
-  for_each_real_cell(grid_, [&](int b, int, int, int, std::ptrdiff_t c) {
-    const Vec5 d = cell_q(dq_.block(b), c);
-    auto qc = cell_q(q_.block(b), c);
+  for_each_real_cell(grid_, [&](int blk, int, int, int, std::ptrdiff_t c) {
+    const Vec5 d = cell_q(dq_.block(blk), c);
+    auto qc = cell_q(q_.block(blk), c);
     double s = 1.0;  // at most a 50% decrease of p or T per update, as in adi.cpp
     if (d[kP] < -0.5 * qc[kP]) s = std::min(s, -0.5 * qc[kP] / d[kP]);
     if (d[kT] < -0.5 * qc[kT]) s = std::min(s, -0.5 * qc[kT] / d[kT]);
     qc += s * d;
-    cell_q(dq_.block(b), c) = s * d;  // the applied update (line search)
+    cell_q(dq_.block(blk), c) = s * d;  // the applied update (line search)
   });
   return kr.iterations;
 }

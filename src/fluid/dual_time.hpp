@@ -122,6 +122,22 @@ struct StepReport {
   double drop() const;
 };
 
+/// Wall seconds spent in the parts of the solver since the last reset_timings(), so that
+/// a run can report where the time goes (the case files' `<name>_timing.csv`). The parts
+/// do not overlap; what iterate() spends outside them (norms, convergence tests, the
+/// positivity checks, boundary ghosts) is iterate − the parts it contains.
+struct DualTimeTimings {
+  double grid = 0.0;                   ///< set_trial_grid: node motion, metrics, GCL volumes, face speeds
+  double iterate = 0.0;                ///< iterate() in all (contains the five below)
+  double residual = 0.0;               ///< R* of the inner iterates and of the rounding-floor probe
+  double local_time_step = 0.0;        ///< the local pseudo-time steps Δτ
+  double preconditioner_factor = 0.0;  ///< AdiSolver::factor (newton_krylov; once per Newton step)
+  /// AdiSolver::apply_factored per GMRES product (newton_krylov), or the whole ADI step (adi)
+  double preconditioner_apply = 0.0;
+  double jacobian_residual = 0.0;  ///< R* of the perturbed states of the Jacobian-vector products
+  double krylov = 0.0;  ///< newton_krylov updates in all (contains factor, apply, jacobian_residual)
+};
+
 /// Committed state of a run (checkpoint/restart): Q^n, Q^{n−1}, x^n, x^{n−1}.
 struct DualTimeState {
   int step = 0;
@@ -188,6 +204,10 @@ class DualTimeSolver {
   DualTimeState state() const;
   void restore(const DualTimeState& s);
 
+  /// Where the time went since the last reset (or construction).
+  const DualTimeTimings& timings() const { return timings_; }
+  void reset_timings() { timings_ = DualTimeTimings{}; }
+
  private:
   void refresh_geometry(bool metrics_changed);
   Vec5 rounding_floor(const FlowField& r);
@@ -214,6 +234,7 @@ class DualTimeSolver {
   bool geometry_moved_ = false;         // the grid has moved at some step (metrics-derived data to refresh)
   int backtracks_ = 0;                  // halvings of the current Newton update
   std::optional<Vec5> step_reference_;  // relative_to_step_start: first residual of the step
+  DualTimeTimings timings_;
 };
 
 }  // namespace fsi::fluid

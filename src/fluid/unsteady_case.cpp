@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -33,6 +34,23 @@ constexpr const char* kCaseType = "fluid_unsteady";
 const std::vector<std::string> kStepColumns = {"step",       "time",       "bdf_order",  "inner_iterations",
                                                "converged",  "drop",       "continuity", "x_momentum",
                                                "y_momentum", "z_momentum", "energy"};
+// Wall seconds per step and their split (DualTimeTimings; krylov_other: GMRES's own work,
+// the Newton-Krylov update outside the preconditioner and the Jacobian's residuals;
+// iterate_other: norms, convergence tests and ghosts of the inner loop; other: what the
+// step spent outside the solver, loads and output, e.g. the progress line).
+const std::vector<std::string> kTimingColumns = {"step",
+                                                 "wall_s",
+                                                 "grid_s",
+                                                 "residual_s",
+                                                 "local_time_step_s",
+                                                 "preconditioner_factor_s",
+                                                 "preconditioner_apply_s",
+                                                 "jacobian_residual_s",
+                                                 "krylov_other_s",
+                                                 "iterate_other_s",
+                                                 "loads_s",
+                                                 "output_s",
+                                                 "other_s"};
 const std::vector<std::string> kLoadColumns = {"step", "time", "Fx",         "Fy",   "Fz",   "Mx",
                                                "My",   "Mz",   "power",      "C_D",  "C_L",  "C_S",
                                                "C_T",  "C_P",  "efficiency", "Cm_x", "Cm_y", "Cm_z"};
@@ -329,7 +347,16 @@ UnsteadyCaseSummary run_fluid_unsteady_case(const CaseFile& c, io::OutputDir& ou
   FlowField work(grid, fs.primitive), r(grid, fs.primitive);
   Progress progress(name, time.steps - solver.step());
   const long first = solver.step();
+  // Wall time per step and its split (this run's steps only: not part of the checkpoint).
+  Rows timing_rows;
+  using Clock = std::chrono::steady_clock;
+  const auto since = [](Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+  };
   while (solver.step() < time.steps) {
+    solver.reset_timings();
+    const auto step_start = Clock::now();
+    double loads_s = 0.0, output_s = 0.0;
     if (motion.map) solver.set_trial_grid(*motion.map);
     const StepReport rep = solver.iterate();
     // Residual drop over the equations that are not already at the absolute tolerance,
@@ -349,6 +376,7 @@ UnsteadyCaseSummary run_fluid_unsteady_case(const CaseFile& c, io::OutputDir& ou
                          static_cast<double>(rep.inner_iterations), rep.converged ? 1.0 : 0.0, drop,
                          rep.last[0], rep.last[1], rep.last[2], rep.last[3], rep.last[4]});
     if (loads) {
+      const auto loads_start = Clock::now();
       // The wall-face fluxes of the converged iterate on the trial grid (moving faces).
       work = solver.trial();
       solver.unsteady_residual(work, r);
@@ -361,14 +389,28 @@ UnsteadyCaseSummary run_fluid_unsteady_case(const CaseFile& c, io::OutputDir& ou
       load_rows.push_back({static_cast<double>(rep.step), rep.time, t.force.x(), t.force.y(), t.force.z(),
                            t.moment.x(), t.moment.y(), t.moment.z(), t.power, k.drag, k.lift, k.side,
                            k.thrust, k.power, k.efficiency, k.moment.x(), k.moment.y(), k.moment.z()});
+      loads_s = since(loads_start);
     }
     solver.commit();
     const int n = solver.step();
     progress.update(n - first, drop,
                     fmt::format("step {}/{}, inner {}", n, time.steps, rep.inner_iterations));
+    const auto output_start = Clock::now();
     if (write_vtk && vtk_every > 0 && n % vtk_every == 0) write_flow(n);
     if (ck_every > 0 && n % ck_every == 0 && n < time.steps)
       write_checkpoint(ck_file, fp, solver.state(), step_rows, load_rows, vtk_steps);
+    output_s = since(output_start);
+    const DualTimeTimings& tm = solver.timings();
+    const double wall = since(step_start);
+    const bool nk = tm.krylov > 0.0;
+    const double krylov_other =
+        nk ? tm.krylov - tm.preconditioner_factor - tm.preconditioner_apply - tm.jacobian_residual : 0.0;
+    const double iterate_other =
+        tm.iterate - tm.residual - tm.local_time_step - (nk ? tm.krylov : tm.preconditioner_apply);
+    timing_rows.push_back({static_cast<double>(n), wall, tm.grid, tm.residual, tm.local_time_step,
+                           tm.preconditioner_factor, tm.preconditioner_apply, tm.jacobian_residual,
+                           krylov_other, iterate_other, loads_s, output_s,
+                           wall - tm.grid - tm.iterate - loads_s - output_s});
   }
   progress.finish();
   // The series of the checkpoint holds the regular (every N) outputs only, so that a run
@@ -385,6 +427,24 @@ UnsteadyCaseSummary run_fluid_unsteady_case(const CaseFile& c, io::OutputDir& ou
   if (loads) {
     io::CsvWriter csv(out.file(name + "_loads.csv"), kLoadColumns);
     for (const auto& row : load_rows) csv.row(row);
+  }
+  {
+    io::CsvWriter csv(out.file(name + "_timing.csv"), kTimingColumns);
+    std::vector<double> total(kTimingColumns.size(), 0.0);
+    for (const auto& row : timing_rows) {
+      csv.row(row);
+      for (std::size_t k = 1; k < row.size(); ++k) total[k] += row[k];
+    }
+    if (!timing_rows.empty() && total[1] > 0.0) {
+      const auto pct = [&](std::size_t k) { return 100.0 * total[k] / total[1]; };
+      log::info(
+          "{}: {} steps in {:.1f} s wall ({:.3f} s per step): grid motion {:.1f} %, residual {:.1f} %, local "
+          "time steps {:.1f} %, preconditioner factor {:.1f} % and apply {:.1f} %, Jacobian residuals {:.1f} "
+          "%, GMRES other {:.1f} %, inner loop other {:.1f} %, loads {:.1f} %, output {:.1f} %, other {:.1f} "
+          "%",
+          name, timing_rows.size(), total[1], total[1] / static_cast<double>(timing_rows.size()), pct(2),
+          pct(3), pct(4), pct(5), pct(6), pct(7), pct(8), pct(9), pct(10), pct(11), pct(12));
+    }
   }
   if (write_vtk) {
     std::vector<io::PvdWriter::Entry> entries;

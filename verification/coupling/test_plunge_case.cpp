@@ -179,6 +179,23 @@ TEST(PlungeCase, ConvergesWithWaterUnitsAndRestartsBitForBit) {
   } else {
     EXPECT_EQ(srow[scol("wet_damping_ratio_estimate")], 0.0);
   }
+  // The timing split: one row per step; the flow's residual and preconditioner parts lie
+  // inside its interval (one monotonic clock), and every remainder is >= 0 up to the
+  // CSV's 17 digits.
+  {
+    std::vector<std::string> ht;
+    const auto timing = read_csv(full / "wing_timing.csv", ht);
+    ASSERT_EQ(timing.size(), rows.size());
+    const auto tcol = [&](const std::string& name) { return fsi::testing::csv_column(ht, name); };
+    for (const auto& r : timing) {
+      const double flow = r[tcol("fluid_flow_s")], res = r[tcol("fluid_flow_residual_s")],
+                   pre = r[tcol("fluid_flow_preconditioner_s")];
+      EXPECT_GT(res, 0.0);
+      EXPECT_GT(pre, 0.0);
+      EXPECT_LE(res + pre, flow * (1.0 + 1e-12));
+      EXPECT_GE(r[tcol("coupling_other_s")], -1e-12 * r[tcol("wall_s")]);
+    }
+  }
   // Restart: 2 steps, then --restart to 3: the same bytes.
   run(case_text(2.0 / 16.0), part);
   run(case_text(3.0 / 16.0), part, true);

@@ -2,7 +2,7 @@
 // bytes), distinct checkpoint errors (missing, truncated, corrupt, other version, other
 // case), and the named errors of bad input (dt <= 0, zero inner iterations, a motion
 // that inverts a cell), with nothing written on an input error; the Newton-Krylov line
-// search on the wing section.
+// search on the wing section; the per-step timing split.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -268,4 +268,67 @@ lift_direction = [0.0, 0.0, 1.0]
   const UnsteadyCaseSummary s = run(section(3), fresh("ls3"));
   EXPECT_EQ(s.steps, 3);
   EXPECT_EQ(s.unconverged, 0);
+}
+
+// The per-step timing split (<name>_timing.csv, DualTimeTimings): one row per step of
+// this run (a restarted run times only its own steps); every part, including the
+// derived remainders (GMRES other, inner loop other, step other: the enclosing interval
+// minus the intervals it contains, all from one monotonic clock), is >= 0, so the parts
+// add up to the wall time; the parts a solver does not have are exactly 0 (no
+// factorisation or Jacobian products in ADI) and those it has are > 0.
+TEST(UnsteadyCase, TimingSplitAddsUpToTheWallTime) {
+  const auto rows_of = [](const fs::path& file) {
+    std::istringstream in(bytes(file));
+    std::string line;
+    std::getline(in, line);
+    EXPECT_EQ(
+        line,
+        "step,wall_s,grid_s,residual_s,local_time_step_s,preconditioner_factor_s,preconditioner_apply_s,"
+        "jacobian_residual_s,krylov_other_s,iterate_other_s,loads_s,output_s,other_s");
+    std::vector<std::vector<double>> rows;
+    while (std::getline(in, line)) {
+      std::vector<double> v;
+      std::stringstream ls(line);
+      for (std::string x; std::getline(ls, x, ',');) v.push_back(std::stod(x));
+      EXPECT_EQ(v.size(), 13u) << line;
+      rows.push_back(v);
+    }
+    return rows;
+  };
+  for (const bool nk : {false, true}) {
+    const fs::path d = fresh(nk ? "timing_nk" : "timing_adi");
+    const auto text = [nk](int steps) {
+      std::string t = case_text(steps);
+      if (nk) t.replace(t.find("max_iterations = 4"), 18, "max_iterations = 4\nsolver = \"newton_krylov\"");
+      return t;
+    };
+    run(text(2), d);
+    run(text(4), d, true);
+    const auto rows = rows_of(d / "cyl_timing.csv");
+    ASSERT_EQ(rows.size(), 2u) << "steps 3 and 4 of the restarted run";
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+      const auto& v = rows[r];
+      EXPECT_EQ(v[0], 3.0 + static_cast<double>(r));
+      double parts = 0.0;
+      for (std::size_t k = 2; k < v.size(); ++k) {
+        // The CSV's 12 significant digits: a remainder of exact 0 prints as ~1e-17.
+        EXPECT_GE(v[k], -1e-12) << "column " << k << (nk ? " (newton_krylov)" : " (adi)");
+        parts += v[k];
+      }
+      EXPECT_NEAR(parts, v[1], 1e-9 * v[1] + 1e-12);
+      EXPECT_GT(v[2], 0.0);   // grid motion (plunge)
+      EXPECT_GT(v[3], 0.0);   // residual
+      EXPECT_GT(v[6], 0.0);   // ADI sweep (adi) or factored application (newton_krylov)
+      EXPECT_GT(v[10], 0.0);  // loads
+      if (nk) {
+        EXPECT_GT(v[5], 0.0);
+        EXPECT_GT(v[7], 0.0);
+      } else {
+        EXPECT_EQ(v[5], 0.0);
+        EXPECT_EQ(v[7], 0.0);
+        EXPECT_EQ(v[8], 0.0);
+      }
+    }
+    fs::remove_all(d);
+  }
 }
