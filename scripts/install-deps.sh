@@ -16,11 +16,12 @@
 #   cmake g++ make       build
 #   python3 python3-matplotlib  plotting scripts in validation/
 #   python3-numpy python3-scipy  compare.py's U test (libbenchmark-tools does not pull them in)
+#   time                 GNU time (/usr/bin/time -v: peak memory of a run, validation/heathcote/wing_cost.sh)
 set -euo pipefail
 
 packages=(cmake g++ make pkg-config libeigen3-dev libsuitesparse-dev libcli11-dev
   libtomlplusplus-dev libspectra-dev libfmt-dev libgtest-dev libbenchmark-dev libbenchmark-tools libopenblas0-serial python3 python3-matplotlib
-  python3-numpy python3-scipy)
+  python3-numpy python3-scipy time)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -8,9 +8,11 @@ OUTDIR holds one folder kG<kG>/ per run with rigid_wing.toml (its [motion] frequ
 read back) and rigid_wing_loads.csv (src/fluid/unsteady_case.cpp: step, time, ..., C_L, C_T, C_P, ...).
 Per run and per complete plunge period (steps assigned to period floor(t f - 1e-9), so a step at the end
 of a period belongs to it): mean C_T, mean C_P, eta = mean C_T / mean C_P, C_T peak-to-peak, and the first
-harmonic of C_L (least squares C_L = a0 + |C_L1| sin(2 pi f t + phase)). The table row is the last period;
+harmonic of C_L (least squares C_L = a0 + |C_L1| sin(2 pi f t + phi)) with its phase against the plunge
+displacement z = z0 sin(2 pi f t + phase), phi - phase in (-180, 180] degrees (as plunge_section.md). The table row is the last period;
 dCT_pct and dCL1_pct are its change from the period before, the measure of how periodic the run is.
-Steps the dual-time solver reported as not converged are counted from log.txt.
+Steps the dual-time solver reported as not converged are counted from rigid_wing_steps.csv (its converged
+column), or from the warnings in log.txt where there is no steps file.
 Normalisation: C_T = -F_x / (1/2 rho U^2 c s), C_P = -integral (traction . wall velocity) / (1/2 rho U^3 c s),
 with the planform c s of the 3D wing (heathcote.md: the 2D rig used c alone).
 """
@@ -23,9 +25,11 @@ import re
 import numpy as np
 
 
-def toml_value(text, key):
+def toml_value(text, key, default=None):
     m = re.search(rf"^{key}\s*=\s*([-+0-9.eE]+)", text, re.M)
     if not m:
+        if default is not None:
+            return default
         raise SystemExit(f"no '{key} = <number>' line in the case file")
     return float(m.group(1))
 
@@ -73,13 +77,20 @@ def main():
         with open(os.path.join(a.outdir, name, "rigid_wing.toml")) as f:
             text = f.read()
         freq, mach = toml_value(text, "frequency"), toml_value(text, "mach")
+        motion_phase = toml_value(text, "phase", 0.0)  # z = z0 sin(2 pi f t + phase)
         stats = period_stats(read_loads(loads), freq)
+        for s in stats:  # the lift's phase against the plunge displacement z(t)
+            s["CL1_phase_deg"] = (s["CL1_phase_deg"] - motion_phase + 180.0) % 360.0 - 180.0
         if not stats:
             print(f"{name}: no complete period yet")
             continue
         unconverged = 0
+        steps = os.path.join(a.outdir, name, "rigid_wing_steps.csv")
         log = os.path.join(a.outdir, name, "log.txt")
-        if os.path.isfile(log):
+        if os.path.isfile(steps):  # the whole history, also across restarts
+            with open(steps, newline="") as f:
+                unconverged = sum(1 for r in csv.DictReader(f) if float(r["converged"]) == 0.0)
+        elif os.path.isfile(log):
             with open(log) as f:
                 unconverged = sum(1 for line in f if "not converged after" in line)
         last, prev = stats[-1], (stats[-2] if len(stats) > 1 else None)
@@ -99,7 +110,7 @@ def main():
         w.writerow(keys)
         for r in runs:
             w.writerow([f"{r[k]:.6g}" if isinstance(r[k], float) else r[k] for k in keys])
-    print("| kG | M | periods | mean C_T | mean C_P | eta | C_T p2p | abs(C_L1) | phase [deg] | dC_T last [%] | "
+    print("| kG | M | periods | mean C_T | mean C_P | eta | C_T p2p | abs(C_L1) | phase vs z [deg] | dC_T last [%] | "
           "dC_L1 last [%] | unconverged steps |")
     print("|" + "---|" * 12)
     for r in runs:

@@ -27,6 +27,11 @@ kgs=("$@")
 fsi="${FSI:-$root/build/release/bin/fsi}"
 [ -x "$fsi" ] || { echo "rigid_sweep.sh: no fsi at $fsi (build first: bash scripts/build.sh)" >&2; exit 2; }
 mkdir -p "$out"
+# Run a private copy of the binary: a rebuild during the sweep (hours) must not change
+# or break the runs still to start.
+bin="$(mktemp "$out/.fsi.XXXXXX")"
+trap 'rm -f "$bin"' EXIT
+cp "$fsi" "$bin"
 for kg in "${kgs[@]}"; do
   read -r f mach periods < <(awk -v k="$kg" 'BEGIN {
       if (!(k > 0)) exit 1;
@@ -49,5 +54,5 @@ for kg in "${kgs[@]}"; do
   restart=()
   [ -f "$dir/rigid_wing.checkpoint" ] && restart=(--restart)
   echo "kG $kg: f = $f, M = $mach, $periods periods -> $dir"
-  "$fsi" run "$dir/rigid_wing.toml" -o "$dir" "${restart[@]}" > "$dir/log.txt" 2>&1
+  "$bin" run "$dir/rigid_wing.toml" -o "$dir" "${restart[@]}" >> "$dir/log.txt" 2>&1
 done
