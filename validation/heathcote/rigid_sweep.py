@@ -12,7 +12,7 @@ harmonic of C_L (least squares C_L = a0 + |C_L1| sin(2 pi f t + phi)) with its p
 displacement z = z0 sin(2 pi f t + phase), phi - phase in (-180, 180] degrees (as plunge_section.md). The table row is the last period;
 dCT_pct and dCL1_pct are its change from the period before, the measure of how periodic the run is.
 Steps the dual-time solver reported as not converged are counted from rigid_wing_steps.csv (its converged
-column), or from the warnings in log.txt where there is no steps file.
+column), or from the warnings in log.txt where there is no steps file (empty in the CSV where neither exists).
 Normalisation: C_T = -F_x / (1/2 rho U^2 c s), C_P = -integral (traction . wall velocity) / (1/2 rho U^3 c s),
 with the planform c s of the 3D wing (heathcote.md: the 2D rig used c alone).
 """
@@ -84,7 +84,7 @@ def main():
         if not stats:
             print(f"{name}: no complete period yet")
             continue
-        unconverged = 0
+        unconverged = None  # unknown without a steps history or a log
         steps = os.path.join(a.outdir, name, "rigid_wing_steps.csv")
         log = os.path.join(a.outdir, name, "log.txt")
         if os.path.isfile(steps):  # the whole history, also across restarts
@@ -109,14 +109,14 @@ def main():
         w = csv.writer(f)
         w.writerow(keys)
         for r in runs:
-            w.writerow([f"{r[k]:.6g}" if isinstance(r[k], float) else r[k] for k in keys])
+            w.writerow([f"{r[k]:.6g}" if isinstance(r[k], float) else ("" if r[k] is None else r[k]) for k in keys])
     print("| kG | M | periods | mean C_T | mean C_P | eta | C_T p2p | abs(C_L1) | phase vs z [deg] | dC_T last [%] | "
           "dC_L1 last [%] | unconverged steps |")
     print("|" + "---|" * 12)
     for r in runs:
         print(f"| {r['kG']:g} | {r['mach']:.4f} | {r['periods']} | {r['CT']:.4f} | {r['CP']:.4f} | {r['eta']:.3f} | "
               f"{r['CT_p2p']:.3f} | {r['CL1']:.3f} | {r['CL1_phase_deg']:.2f} | {r['dCT_pct']:+.2f} | "
-              f"{r['dCL1_pct']:+.2f} | {r['unconverged_steps']} |")
+              f"{r['dCL1_pct']:+.2f} | {'?' if r['unconverged_steps'] is None else r['unconverged_steps']} |")
     print(f"wrote {path}")
 
     import matplotlib
