@@ -4,8 +4,7 @@
 // performance table: fluid, shell, mapping, deformation, coupling). Wall time of the
 // calling thread's view (steady clock), so OpenMP work inside counts once.
 
-#include <chrono>
-
+#include "core/stopwatch.hpp"
 #include "core/types.hpp"
 #include "coupling/coupled_step.hpp"
 
@@ -31,7 +30,6 @@ class TimedParticipant final : public CouplingParticipant {
   int calls_ = 0;
 };
 
-/// Seconds of wall time since `start` (steady clock).
-double seconds_since(std::chrono::steady_clock::time_point start);
+using fsi::seconds_since;  // core/stopwatch.hpp (plunge_case.cpp's step times)
 
 }  // namespace fsi::coupling

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -13,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/parallel_errors.hpp"
+#include "core/stopwatch.hpp"
 #include "fluid/local_time_step.hpp"
 
 namespace fsi::fluid {
@@ -54,22 +54,6 @@ namespace {
 // ±1 from a hash of (block, i, j, k, variable) (the multiplicative constants of
 // Teschner et al. 2003's spatial hash): a fixed, irregular pattern, so that the rounding
 // floor is a function of the state alone (restarts stay bit for bit).
-// Adds the wall seconds of its scope to `total` (DualTimeTimings), also when the scope
-// is left by an exception.
-class ScopedSeconds {
- public:
-  explicit ScopedSeconds(double& total) : total_(total), start_(std::chrono::steady_clock::now()) {}
-  ~ScopedSeconds() {
-    total_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  }
-  ScopedSeconds(const ScopedSeconds&) = delete;
-  ScopedSeconds& operator=(const ScopedSeconds&) = delete;
-
- private:
-  double& total_;
-  std::chrono::steady_clock::time_point start_;
-};
-
 double rounding_sign(int b, int i, int j, int k, int e) {
   const std::uint32_t h =
       (static_cast<std::uint32_t>(i) * 73856093u) ^ (static_cast<std::uint32_t>(j) * 19349663u) ^

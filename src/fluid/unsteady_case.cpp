@@ -4,7 +4,6 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -12,6 +11,7 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/progress.hpp"
+#include "core/stopwatch.hpp"
 #include "fluid/dual_time.hpp"
 #include "fluid/dual_time_checkpoint.hpp"
 #include "fluid/fluid_case.hpp"
@@ -349,13 +349,9 @@ UnsteadyCaseSummary run_fluid_unsteady_case(const CaseFile& c, io::OutputDir& ou
   const long first = solver.step();
   // Wall time per step and its split (this run's steps only: not part of the checkpoint).
   Rows timing_rows;
-  using Clock = std::chrono::steady_clock;
-  const auto since = [](Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-  };
   while (solver.step() < time.steps) {
     solver.reset_timings();
-    const auto step_start = Clock::now();
+    const auto step_start = SteadyClock::now();
     double loads_s = 0.0, output_s = 0.0;
     if (motion.map) solver.set_trial_grid(*motion.map);
     const StepReport rep = solver.iterate();
@@ -376,7 +372,7 @@ UnsteadyCaseSummary run_fluid_unsteady_case(const CaseFile& c, io::OutputDir& ou
                          static_cast<double>(rep.inner_iterations), rep.converged ? 1.0 : 0.0, drop,
                          rep.last[0], rep.last[1], rep.last[2], rep.last[3], rep.last[4]});
     if (loads) {
-      const auto loads_start = Clock::now();
+      const auto loads_start = SteadyClock::now();
       // The wall-face fluxes of the converged iterate on the trial grid (moving faces).
       work = solver.trial();
       solver.unsteady_residual(work, r);
@@ -389,19 +385,19 @@ UnsteadyCaseSummary run_fluid_unsteady_case(const CaseFile& c, io::OutputDir& ou
       load_rows.push_back({static_cast<double>(rep.step), rep.time, t.force.x(), t.force.y(), t.force.z(),
                            t.moment.x(), t.moment.y(), t.moment.z(), t.power, k.drag, k.lift, k.side,
                            k.thrust, k.power, k.efficiency, k.moment.x(), k.moment.y(), k.moment.z()});
-      loads_s = since(loads_start);
+      loads_s = seconds_since(loads_start);
     }
     solver.commit();
     const int n = solver.step();
     progress.update(n - first, drop,
                     fmt::format("step {}/{}, inner {}", n, time.steps, rep.inner_iterations));
-    const auto output_start = Clock::now();
+    const auto output_start = SteadyClock::now();
     if (write_vtk && vtk_every > 0 && n % vtk_every == 0) write_flow(n);
     if (ck_every > 0 && n % ck_every == 0 && n < time.steps)
       write_checkpoint(ck_file, fp, solver.state(), step_rows, load_rows, vtk_steps);
-    output_s = since(output_start);
+    output_s = seconds_since(output_start);
     const DualTimeTimings& tm = solver.timings();
-    const double wall = since(step_start);
+    const double wall = seconds_since(step_start);
     const bool nk = tm.krylov > 0.0;
     const double krylov_other =
         nk ? tm.krylov - tm.preconditioner_factor - tm.preconditioner_apply - tm.jacobian_residual : 0.0;
