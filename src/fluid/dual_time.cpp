@@ -474,14 +474,17 @@ int DualTimeSolver::newton_krylov_update(double time_coefficient, double ur_floo
     adi_.apply_factored(rp_, dq_);
     pack_real_cells(grid_, dq_, out);
   };
-  precondition(-r0, z);
-  Vec5 scale = Vec5::Zero();
-  for (Eigen::Index i = 0; i < n; i += 5) scale += z.segment<5>(i).cwiseAbs2();
-  scale = (scale / static_cast<double>(n / 5)).cwiseSqrt();
-  // A variable whose update is only rounding noise (w in a 2D flow: ~1e-17) must not
-  // be blown up to O(1) by its own scale: floor every scale at 1e-6 of the largest.
-  if (!scale.allFinite() || !(scale.maxCoeff() > 0.0)) scale.setOnes();
-  scale = scale.cwiseMax(1e-6 * scale.maxCoeff());
+  Vec5 scale = Vec5::Ones();  // the left-preconditioned unknowns' scaling D (right: none needed)
+  if (!options_.krylov.right_preconditioned) {
+    precondition(-r0, z);
+    scale.setZero();
+    for (Eigen::Index i = 0; i < n; i += 5) scale += z.segment<5>(i).cwiseAbs2();
+    scale = (scale / static_cast<double>(n / 5)).cwiseSqrt();
+    // A variable whose update is only rounding noise (w in a 2D flow: ~1e-17) must not
+    // be blown up to O(1) by its own scale: floor every scale at 1e-6 of the largest.
+    if (!scale.allFinite() || !(scale.maxCoeff() > 0.0)) scale.setOnes();
+    scale = scale.cwiseMax(1e-6 * scale.maxCoeff());
+  }
   auto unscale = [&](const KrylovVector& y) {
     KrylovVector v = y;
     for (Eigen::Index i = 0; i < n; i += 5) v.segment<5>(i).array() *= scale.array();
@@ -498,6 +501,8 @@ int DualTimeSolver::newton_krylov_update(double time_coefficient, double ur_floo
     unpack_real_cells(grid_, x0 + eps * v, qp_);
     try {
       const ScopedSeconds residual_timer(timings_.jacobian_residual);
+      // U_r of R*(q_) held for the perturbed states (DualTimeOptions::frozen_jacobian_ur)
+      const FrozenReferenceVelocity frozen(residual_, options_.frozen_jacobian_ur);
       unsteady_residual(qp_, rp_);
     } catch (const NumericalError&) {
       out.setConstant(n, std::numeric_limits<double>::quiet_NaN());
@@ -515,9 +520,45 @@ int DualTimeSolver::newton_krylov_update(double time_coefficient, double ur_floo
     for (Eigen::Index i = 0; i < n; i += 5) out.segment<5>(i).array() /= scale.array();
   };
   KrylovVector b = -r0, y = KrylovVector::Zero(n);
-  const KrylovReport kr = solve_gmres(n, apply, scaled_precondition, b, y, options_.krylov);
-  if (!y.allFinite()) throw NumericalError("GMRES produced a non-finite Newton update");
-  unpack_real_cells(grid_, unscale(y), dq_);
+  KrylovReport kr;
+  if (options_.krylov.right_preconditioned) {
+    // Right preconditioning in the inner criterion's norm: rows weighted by
+    // W = 1/(V s_e), s_e the current L2 of R*/V of equation e (the momentum components
+    // sharing their largest, as in the criterion), so that GMRES minimises the very
+    // measure the step's convergence is judged by: (W J)(P⁻¹ W⁻¹) z = −W R*,
+    // ΔQ = P⁻¹ W⁻¹ z. The unknowns need no scaling D here (P⁻¹W⁻¹ z is a state change).
+    Vec5 s = residual_norms(grid_, r_).l2;
+    s.segment<3>(1).setConstant(s.segment<3>(1).maxCoeff());
+    if (!s.allFinite() || !(s.maxCoeff() > 0.0)) s.setOnes();
+    s = s.cwiseMax(1e-12 * s.maxCoeff());  // an identically zero equation (w in 2D) keeps a finite weight
+    KrylovVector w(n);
+    Eigen::Index at = 0;
+    for (const auto& blk : grid_.blocks())
+      for (int k = 0; k < blk.nk(); ++k)
+        for (int j = 0; j < blk.nj(); ++j)
+          for (int i = 0; i < blk.ni(); ++i, at += 5)
+            w.segment<5>(at) = (1.0 / blk.volume(i, j, k)) * s.cwiseInverse();
+    KrylovVector unweighted(n);
+    auto weighted_jacobian = [&](const KrylovVector& v, KrylovVector& out) {
+      jacobian(v, out);
+      out.array() *= w.array();
+    };
+    auto weighted_precondition = [&](const KrylovVector& v, KrylovVector& out) {
+      unweighted = v.cwiseQuotient(w);
+      precondition(unweighted, out);
+      coarse.add_to(unweighted, out);
+    };
+    b.array() *= w.array();
+    kr = solve_gmres(n, weighted_jacobian, weighted_precondition, b, y, options_.krylov);
+    if (!y.allFinite()) throw NumericalError("GMRES produced a non-finite Newton update");
+    unpack_real_cells(grid_, y, dq_);
+  } else {
+    kr = solve_gmres(n, apply, scaled_precondition, b, y, options_.krylov);
+    if (!y.allFinite()) throw NumericalError("GMRES produced a non-finite Newton update");
+    unpack_real_cells(grid_, unscale(y), dq_);
+  }
+  log::debug("{} step {}: GMRES {} products, preconditioned residual reduced to {:.3e}{}", options_.label,
+             step_ + 1, kr.iterations, kr.relative_error, kr.converged ? "" : " (at the product cap)");
   // the residual evaluations above left the residual's U_r at perturbed states: restore it
   bcs_.apply(grid_, q_);
   residual_.update_reference_velocity(q_);

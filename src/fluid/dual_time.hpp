@@ -87,8 +87,20 @@ struct DualTimeOptions {
   double pseudo_time_length = 0.0;
   InnerSolver inner_solver = InnerSolver::adi;
   /// GMRES controls of the newton_krylov inner solver (restart, products per Newton
-  /// step, forcing tolerance); unused by adi.
-  KrylovOptions krylov;
+  /// step, forcing tolerance, side); unused by adi. Right-preconditioned by default: in
+  /// DualTimeSolver that means GMRES minimises R*/V per equation, the inner criterion's
+  /// own measure (newton_krylov_update); left minimises the ADI-preconditioned residual.
+  /// Measured on the coarse Heathcote wing (49,280 cells, M 0.05): with the pseudo-time
+  /// floor and frozen U_r, 39 % fewer GMRES products per coupled step than left
+  /// (validation/heathcote/fsi_plunge.md); the M 0.05 vortex needs 10-18 % fewer Newton
+  /// steps for the same solution (test_dual_time_order).
+  KrylovOptions krylov{.right_preconditioned = true};
+  /// newton_krylov: the Jacobian-vector products keep the reference velocity U_r of the
+  /// Newton step's state instead of recomputing it per perturbed state. U_r (Weiss &
+  /// Smith 1995 eqs. 18-20) is a max/min of |u|, ν/Δx and √(|Δp|/ρ), whose kinks and
+  /// infinite slope at Δp = 0 the forward difference would differentiate; R* itself keeps
+  /// its own U_r, so the converged step is the same. Saves the U_r pass of every product.
+  bool frozen_jacobian_ur = true;
   /// newton_krylov: halvings of a Newton update that raised the residual merit, at most
   /// this many per Newton step (≥ 0; 0: none, every update taken in full).
   int line_search = 0;

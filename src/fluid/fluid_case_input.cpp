@@ -415,10 +415,19 @@ void declare_inner_keys(CaseSchema& s) {
                  "periodic domains at low Mach, where the mean pressure is held only by the physical-time "
                  "term; 5 more residuals per Newton step)",
                  false));
-  s.add(integer_key("inner.line_search",
-                    "newton_krylov: halvings of a Newton update that raised the residual, per Newton step "
-                    "(0: none; 3 keeps 40-vector GMRES runs on the wing section from diverging)",
-                    0))
+  s.add(bool_key("inner.krylov_right_preconditioned",
+                 "newton_krylov: GMRES minimises the linear residual in the inner criterion's norm (right "
+                 "preconditioning) instead of the ADI-preconditioned residual (left)",
+                 true));
+  s.add(bool_key("inner.krylov_frozen_ur",
+                 "newton_krylov: Jacobian products keep the Newton step's reference velocity U_r (not "
+                 "recomputed per perturbed state; the converged step is the same)",
+                 true));
+  s.add(integer_key(
+            "inner.line_search",
+            "newton_krylov: halvings of a Newton update that raised the residual, per Newton step "
+            "(0: none; 3 kept 40-vector left-preconditioned GMRES runs on the wing section from diverging)",
+            0))
       .range(0, 20);
   s.add(real_key("inner.rounding_floor",
                  "an equation has also converged at this multiple of its residual's change under a "
@@ -455,6 +464,8 @@ DualTimeOptions read_dual_time_options(const CaseFile& c, double dt, const std::
   o.krylov.restart = o.krylov.max_iterations = static_cast<int>(c.integer("inner.krylov_vectors"));
   o.krylov.tolerance = c.real("inner.krylov_tolerance");
   o.krylov.coarse_correction = c.boolean("inner.coarse_correction");
+  o.krylov.right_preconditioned = c.boolean("inner.krylov_right_preconditioned");
+  o.frozen_jacobian_ur = c.boolean("inner.krylov_frozen_ur");
   o.line_search = static_cast<int>(c.integer("inner.line_search"));
   o.rounding_floor = c.real("inner.rounding_floor");
   o.pseudo_time_length = c.real("inner.pseudo_time_length");

@@ -52,11 +52,35 @@ KrylovReport solve_gmres(Eigen::Index n, const LinearAction& apply, const Linear
   if (b.size() != n || x.size() != n)
     throw InputError(
         fmt::format("krylov: vector sizes {} and {} differ from the operator's {}", b.size(), x.size(), n));
-  const Operator op{n, &apply};
-  const Preconditioner pc{n, &precondition};
   Eigen::Index iterations = options.max_iterations;
   double error = options.tolerance;
-  Eigen::internal::gmres(op, b, x, pc, iterations, static_cast<Eigen::Index>(options.restart), error);
+  if (options.right_preconditioned) {
+    // A P⁻¹ z = b − A x₀ with the identity as Eigen's (left) preconditioner, x = x₀ + P⁻¹ z.
+    KrylovVector r0 = b, ax(n), pz(n);
+    if (x.squaredNorm() > 0.0) {
+      apply(x, ax);
+      r0 -= ax;
+    }
+    const LinearAction right = [&](const KrylovVector& z, KrylovVector& y) {
+      if (!(z.squaredNorm() > 0.0)) {  // Eigen's first residual b − (A P⁻¹) 0: no actions needed
+        y.setZero(n);
+        return;
+      }
+      precondition(z, pz);
+      apply(pz, y);
+    };
+    const LinearAction identity = [](const KrylovVector& z, KrylovVector& y) { y = z; };
+    const Operator op{n, &right};
+    const Preconditioner pc{n, &identity};
+    KrylovVector z = KrylovVector::Zero(n);
+    Eigen::internal::gmres(op, r0, z, pc, iterations, static_cast<Eigen::Index>(options.restart), error);
+    precondition(z, pz);
+    x += pz;
+  } else {
+    const Operator op{n, &apply};
+    const Preconditioner pc{n, &precondition};
+    Eigen::internal::gmres(op, b, x, pc, iterations, static_cast<Eigen::Index>(options.restart), error);
+  }
   KrylovReport rep;
   rep.iterations = static_cast<int>(iterations);
   rep.relative_error = error;

@@ -39,20 +39,28 @@ struct KrylovOptions {
   /// Add the uniform-mode coarse correction (UniformModeCorrection) to the
   /// preconditioner: 5 more residual evaluations per Newton step.
   bool coarse_correction = false;
+  /// Right preconditioning: GMRES solves A P⁻¹ z = b − A x₀, x = x₀ + P⁻¹ z, and so
+  /// minimises (and the tolerance measures) the residual ‖b − A x‖ of the system itself;
+  /// left (false) minimises the preconditioned ‖P⁻¹(b − A x)‖, which can be small while
+  /// b − A x is not where P⁻¹ is far from A⁻¹ (Saad 2003, Iterative Methods for Sparse
+  /// Linear Systems, §9.3.4). One more P⁻¹ action per solve.
+  bool right_preconditioned = false;
 };
 
 /// Throws InputError naming the field and the allowed range.
 void validate(const KrylovOptions& options);
 
 struct KrylovReport {
-  int iterations = 0;         ///< matrix-vector products used
+  int iterations = 0;         ///< products with A used
   double relative_error = 0;  ///< reached ‖P⁻¹ r‖/‖P⁻¹ b‖
   bool converged = false;
 };
 
-/// x ← approximate solution of A x = b from the initial x (GMRES, left preconditioner
-/// P⁻¹). A and P⁻¹ only through their actions; both must not throw (report failure by
-/// filling y with non-finite values, which ends the solve as not converged).
+/// x ← approximate solution of A x = b from the initial x (GMRES, preconditioner P⁻¹ on
+/// the side options.right_preconditioned chooses). A and P⁻¹ only through their actions;
+/// both must not throw (report failure by filling y with non-finite values, which ends
+/// the solve as not converged). KrylovReport::relative_error is ‖P⁻¹(b − Ax)‖/‖P⁻¹b‖
+/// (left) or ‖b − Ax‖/‖b − Ax₀‖ (right).
 KrylovReport solve_gmres(Eigen::Index n, const LinearAction& apply, const LinearAction& precondition,
                          const KrylovVector& b, KrylovVector& x, const KrylovOptions& options);
 

@@ -247,7 +247,7 @@ void Residual::face_fluxes(int b, int d, const Field& q, Field& flux) const {
 }
 
 void Residual::evaluate(const FlowField& q, FlowField& r) {
-  update_reference_velocity(q);
+  if (!frozen_ur_) update_reference_velocity(q);
   for (int b = 0; b < grid_.block_count(); ++b) {
     const auto& blk = grid_.block(b);
     const auto& lay = blk.layout();

@@ -66,6 +66,10 @@ class Residual {
   /// R(q) into r (same layout as q; only real cells written). Calls
   /// update_reference_velocity first.
   void evaluate(const FlowField& q, FlowField& r);
+  /// While frozen, evaluate() keeps the U_r of the last update instead of recomputing
+  /// it from its q (Jacobian products with U_r held fixed; FrozenReferenceVelocity).
+  void freeze_reference_velocity(bool frozen) { frozen_ur_ = frozen; }
+  bool reference_velocity_frozen() const { return frozen_ur_; }
 
   /// U_r per cell (1 variable) from the last update.
   const std::vector<Field>& reference_velocity() const { return ur_; }
@@ -91,6 +95,7 @@ class Residual {
   IdealGas gas_;
   SpatialOptions options_;
   std::vector<Field> ur_;
+  bool frozen_ur_ = false;
   std::vector<Field> source_;  // V*S per cell (empty: none)
   std::function<Vec5(const Vec3&)> source_function_;
   std::vector<std::array<std::vector<double>, 3>> face_speed_;  // w_f per face (empty: at rest)
@@ -105,5 +110,22 @@ struct ResidualNorms {
   double max_abs = 0.0;    ///< max |R_c/V_c|
 };
 ResidualNorms residual_norms(const MultiblockGrid& grid, const FlowField& r);
+
+/// Holds a residual's U_r for its lifetime when `enabled` (restores the earlier state on
+/// exit, also when an evaluation throws).
+class FrozenReferenceVelocity {
+ public:
+  FrozenReferenceVelocity(Residual& residual, bool enabled)
+      : residual_(residual), was_(residual.reference_velocity_frozen()) {
+    if (enabled) residual_.freeze_reference_velocity(true);
+  }
+  ~FrozenReferenceVelocity() { residual_.freeze_reference_velocity(was_); }
+  FrozenReferenceVelocity(const FrozenReferenceVelocity&) = delete;
+  FrozenReferenceVelocity& operator=(const FrozenReferenceVelocity&) = delete;
+
+ private:
+  Residual& residual_;
+  bool was_;
+};
 
 }  // namespace fsi::fluid

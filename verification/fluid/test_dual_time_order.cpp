@@ -31,7 +31,9 @@ struct Study {
   int cells = 16;
   double t_end = 0.4;  // the vortex moves 1.3 radii
   InnerSolver inner = InnerSolver::adi;
-  bool coarse_correction = false;  // newton_krylov: UniformModeCorrection
+  bool coarse_correction = false;     // newton_krylov: UniformModeCorrection
+  bool right_preconditioned = false;  // newton_krylov: GMRES in the criterion's norm
+  bool frozen_ur = false;             // newton_krylov: U_r held in the Jacobian products
   double relative_tolerance = 1e-9;
   double absolute_tolerance = 1e-12;
   double rounding_floor = 2.0;  // DualTimeOptions' default
@@ -106,6 +108,8 @@ Solution solve(const Study& st, int steps) {
     o.max_inner = 30;  // Newton steps (4-9 used)
     o.krylov.restart = o.krylov.max_iterations = 20;
     o.krylov.coarse_correction = st.coarse_correction;
+    o.krylov.right_preconditioned = st.right_preconditioned;
+    o.frozen_jacobian_ur = st.frozen_ur;
   }
   // Inner tolerance far below the temporal error of the finest compared level (~1e-5):
   // the measured order is then BDF2's, not the inner iterations' floor (unsteady.md §1).
@@ -187,6 +191,40 @@ TEST(DualTimeOrder, VortexMach05PlungingGrid) {
 // are 1.94 and 1.81, on 32² 1.95 and 1.92: the anomaly shrinks with the imbalance.
 TEST(DualTimeOrder, VortexMach005PreconditionedNewtonKrylov) {
   order_study(low_mach_study(0.05, false), "M0.05 preconditioned");
+}
+
+// Right preconditioning (GMRES minimising R*/V per equation, the criterion's own norm)
+// with U_r held in the Jacobian products: the same BDF2 order at M 0.05.
+TEST(DualTimeOrder, VortexMach005RightPreconditionedFrozenUr) {
+  Study st = low_mach_study(0.05, false);
+  st.right_preconditioned = true;
+  st.frozen_ur = true;
+  order_study(st, "M0.05 right-preconditioned, frozen U_r");
+}
+
+// Both change only the path to each step's solution: the same solution as the left form
+// (inner tolerance 1e-9 relative per step: agreement ~1e-8 of |u∞|, as between block
+// counts below), far inside the temporal error at N = 16 (~1e-3).
+TEST(DualTimeOrder, RightPreconditioningAndFrozenUrLeaveTheStepSolution) {
+  const int steps = 16;
+  const Study left = low_mach_study(0.05, false);
+  const Solution a = solve(left, steps);
+  const Solution fine = solve(left, 2 * steps);
+  const double temporal = velocity_error(*a.grid, a.q, fine.q);
+  for (int variant = 0; variant < 3; ++variant) {
+    Study st = left;
+    st.right_preconditioned = variant != 1;
+    st.frozen_ur = variant != 0;
+    const Solution b = solve(st, steps);
+    const std::string name = std::string("vortex M0.05 N=16, ") +
+                             (st.right_preconditioned ? "right" : "left") +
+                             (st.frozen_ur ? ", frozen U_r" : "") + " vs left";
+    const double d = velocity_error(*a.grid, a.q, b.q);
+    EXPECT_TRUE(fsi::testing::report_at_most(name, "RMS velocity difference", d, 1e-7));
+    EXPECT_LT(d, 1e-3 * temporal);
+    fsi::testing::report(name, "mean Newton steps per step", b.mean_inner, 0.0, true);
+  }
+  fsi::testing::report("vortex M0.05 N=16, left", "mean Newton steps per step", a.mean_inner, 0.0, true);
 }
 
 // Why Newton-Krylov at low Mach: on the first M = 0.05 step (16², Δt = T/16, cΔt/Δx

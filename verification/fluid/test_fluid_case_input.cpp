@@ -122,6 +122,8 @@ coarse_correction = true
 line_search = 3
 rounding_floor = 3.5
 pseudo_time_length = 0.25
+krylov_right_preconditioned = false
+krylov_frozen_ur = false
 )",
                                       "input.toml", s);
   const DualTimeOptions o = read_dual_time_options(c, 0.1, "t");
@@ -131,5 +133,14 @@ pseudo_time_length = 0.25
   EXPECT_EQ(o.line_search, 3);
   EXPECT_EQ(o.rounding_floor, 3.5);
   EXPECT_EQ(o.pseudo_time_length, 0.25);
+  EXPECT_FALSE(o.krylov.right_preconditioned);
+  EXPECT_FALSE(o.frozen_jacobian_ur);
   EXPECT_FALSE(DualTimeOptions{}.krylov.coarse_correction);  // off unless asked for
+  // right preconditioning and the frozen U_r are the defaults, in the options and the case files
+  EXPECT_TRUE(DualTimeOptions{}.krylov.right_preconditioned);
+  EXPECT_TRUE(DualTimeOptions{}.frozen_jacobian_ur);
+  const auto d = fsi::CaseFile::parse(std::string("[case]\ntype = \"any\"\n") + kCylinder, "input.toml", s);
+  const DualTimeOptions od = read_dual_time_options(d, 0.1, "t");
+  EXPECT_TRUE(od.krylov.right_preconditioned);
+  EXPECT_TRUE(od.frozen_jacobian_ur);
 }

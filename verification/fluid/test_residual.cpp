@@ -122,3 +122,44 @@ TEST(Residual, FailuresInsideOpenMpLoopsReachTheCaller) {
     }
   }
 }
+
+// FrozenReferenceVelocity (the Jacobian products of Newton-Krylov): while it holds,
+// evaluate() keeps the U_r of the last update however the state changes; outside it (and
+// with enabled = false) U_r follows the state again. U_r is a pure function of the state
+// (preconditioner.hpp), so "kept" and "followed" are exact equalities.
+TEST(Residual, FrozenReferenceVelocityHoldsUrUntilReleased) {
+  BoxSpec b;
+  b.ni = b.nj = b.nk = 6;
+  const MultiblockGrid g = cartesian_box(b);
+  FlowConditions fc;
+  fc.mach = 0.05;
+  fc.reynolds = 100.0;
+  const FreeStream fs = make_free_stream(fc);
+  SpatialOptions so;
+  so.set_preconditioning(true);
+  Residual res(g, fs.gas, so);
+  BoundaryConditions bcs(g, fs, so.preconditioner);
+  FlowField q1(g, fs.primitive), q2(g, fs.primitive), r(g, fs.primitive);
+  const auto c = g.block(0).layout().index(2, 3, 1);
+  q2.block(0).cell(c)[kU] *= 3.0;  // U_r = |u| here (above the free-stream floor)
+  bcs.apply(g, q1);
+  bcs.apply(g, q2);
+  const auto ur_at = [&] { return res.reference_velocity()[0].cell(c)[0]; };
+  res.evaluate(q1, r);
+  const double ur1 = ur_at();
+  res.evaluate(q2, r);
+  const double ur2 = ur_at();
+  ASSERT_GT(std::abs(ur2 - ur1), 0.5 * ur1);  // the test needs a U_r that moves with the state
+  res.evaluate(q1, r);
+  {
+    const FrozenReferenceVelocity hold(res, true);
+    res.evaluate(q2, r);
+    EXPECT_EQ(ur_at(), ur1);
+    const FrozenReferenceVelocity off(res, false);  // a disabled guard leaves the hold
+    res.evaluate(q2, r);
+    EXPECT_EQ(ur_at(), ur1);
+  }
+  EXPECT_FALSE(res.reference_velocity_frozen());
+  res.evaluate(q2, r);
+  EXPECT_EQ(ur_at(), ur2);
+}
