@@ -21,3 +21,5 @@ fsi_add_test(validation_fsi_accelerators SOURCES test_fsi_accelerators.cpp LABEL
 # The rigid-wing sweep post-processor (rigid_sweep.py) on synthetic histories with known statistics.
 add_test(NAME rigid_sweep_script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_rigid_sweep.py)
 set_tests_properties(rigid_sweep_script PROPERTIES LABELS "unit" TIMEOUT 120)
+add_test(NAME fsi_periods_script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_fsi_periods.py)
+set_tests_properties(fsi_periods_script PROPERTIES LABELS "unit" TIMEOUT 120)
