@@ -557,7 +557,8 @@ int DualTimeSolver::newton_krylov_update(double time_coefficient, double ur_floo
     if (!y.allFinite()) throw NumericalError("GMRES produced a non-finite Newton update");
     unpack_real_cells(grid_, unscale(y), dq_);
   }
-  log::debug("{} step {}: GMRES {} products, preconditioned residual reduced to {:.3e}{}", options_.label,
+  // its measure: ‖W(b − J x)‖ (right) or ‖P⁻¹(b − J x)‖ (left), relative to the start
+  log::debug("{} step {}: GMRES {} products, its residual measure reduced to {:.3e}{}", options_.label,
              step_ + 1, kr.iterations, kr.relative_error, kr.converged ? "" : " (at the product cap)");
   // the residual evaluations above left the residual's U_r at perturbed states: restore it
   bcs_.apply(grid_, q_);
