@@ -560,9 +560,10 @@ int DualTimeSolver::newton_krylov_update(double time_coefficient, double ur_floo
   // its measure: ‖W(b − J x)‖ (right) or ‖P⁻¹(b − J x)‖ (left), relative to the start
   log::debug("{} step {}: GMRES {} products, its residual measure reduced to {:.3e}{}", options_.label,
              step_ + 1, kr.iterations, kr.relative_error, kr.converged ? "" : " (at the product cap)");
-  // the residual evaluations above left the residual's U_r at perturbed states: restore it
+  // unfrozen, the residual evaluations above left the residual's U_r at perturbed states:
+  // restore it (frozen, it is still the U_r of q_)
   bcs_.apply(grid_, q_);
-  residual_.update_reference_velocity(q_);
+  if (!options_.frozen_jacobian_ur) residual_.update_reference_velocity(q_);
   for_each_real_cell(grid_, [&](int blk, int, int, int, std::ptrdiff_t c) {
     const Vec5 d = cell_q(dq_.block(blk), c);
     auto qc = cell_q(q_.block(blk), c);
