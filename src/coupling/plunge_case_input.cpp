@@ -185,7 +185,8 @@ std::uint64_t plunge_fingerprint(const CaseFile& c, const PlungeInput& in, const
        {fo.max_inner, fo.cfl_ramp, static_cast<int>(fo.bdf1_first_step), static_cast<int>(fo.inner_solver),
         fo.krylov.restart, static_cast<int>(fo.relative_to_step_start),
         static_cast<int>(fo.krylov.coarse_correction), fo.line_search,
-        static_cast<int>(fo.krylov.right_preconditioned), static_cast<int>(fo.frozen_jacobian_ur)})
+        static_cast<int>(fo.krylov.right_preconditioned), static_cast<int>(fo.frozen_jacobian_ur),
+        fo.min_inner, static_cast<int>(fo.extrapolated_start)})
     h.integer(x);
   for (const auto& blk : grid.blocks()) {
     h.integer(blk.ni());

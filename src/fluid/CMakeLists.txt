@@ -28,6 +28,7 @@ add_library(fsi_fluid STATIC
   grid_motion.cpp
   newton_krylov.cpp
   dual_time.cpp
+  dual_time_newton.cpp
   dual_time_checkpoint.cpp
   # surface loads on wall patches
   surface_loads.cpp

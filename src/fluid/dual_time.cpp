@@ -22,6 +22,8 @@ void validate(const DualTimeOptions& o) {
   if (!(o.dt > 0.0) || !std::isfinite(o.dt)) bad(fmt::format("dt = {}: must be finite and > 0", o.dt));
   if (!std::isfinite(o.start_time)) bad(fmt::format("start_time = {}: must be finite", o.start_time));
   if (o.max_inner < 1) bad(fmt::format("max_inner = {}: at least 1 inner iteration is needed", o.max_inner));
+  if (o.min_inner < 0 || o.min_inner > o.max_inner)
+    bad(fmt::format("min_inner = {}: must be in [0, max_inner = {}]", o.min_inner, o.max_inner));
   if (!(o.relative_tolerance > 0.0 && o.relative_tolerance < 1.0))
     bad(fmt::format("relative_tolerance = {}: must be in (0, 1)", o.relative_tolerance));
   if (!(o.absolute_tolerance >= 0.0) || !std::isfinite(o.absolute_tolerance))
@@ -60,18 +62,6 @@ double rounding_sign(int b, int i, int j, int k, int e) {
       (static_cast<std::uint32_t>(k) * 83492791u) ^ (static_cast<std::uint32_t>(e) * 2654435761u) ^
       (static_cast<std::uint32_t>(b) * 40503u);
   return (h >> 7) & 1u ? 1.0 : -1.0;
-}
-
-// f(b, i, j, k, c) for every real cell c = (i, j, k) of every block b, serially.
-template <class F>
-void for_each_real_cell(const MultiblockGrid& grid, F&& f) {
-  for (int b = 0; b < grid.block_count(); ++b) {
-    const auto& blk = grid.block(b);
-    const auto& lay = blk.layout();
-    for (int k = 0; k < blk.nk(); ++k)
-      for (int j = 0; j < blk.nj(); ++j)
-        for (int i = 0; i < blk.ni(); ++i) f(b, i, j, k, lay.index(i, j, k));
-  }
 }
 
 // BDF coefficients of the physical-time term: (a2 V^{n+1}W^{n+1} − a1 V^nW^n + a0 V^{n−1}W^{n−1})/Δt.
@@ -227,6 +217,12 @@ StepReport DualTimeSolver::iterate() {
                     options_.label, rep.step, rep.time, it, what, loc.text(), step_));
   };
   auto where = [&]() { return q_.find_inadmissible(grid_).value_or(q_.fastest_cell(grid_)); };
+  std::optional<Vec5> start_reference;
+  try {
+    start_reference = start_from_extrapolation();
+  } catch (const NumericalError& e) {
+    fail(where(), 0, std::string("residual evaluation failed (") + e.what() + ")");
+  }
   for (int it = 0;; ++it) {
     try {
       const ScopedSeconds residual_timer(timings_.residual);
@@ -241,9 +237,10 @@ StepReport DualTimeSolver::iterate() {
       continue;
     }
     if (it == 0) {
-      rep.first = l2;
+      rep.first = start_reference.value_or(l2);
+      rep.start = l2;
       rep.rounding_floor = rounding_floor(r_);
-      if (!options_.relative_to_step_start || !step_reference_) step_reference_ = l2;
+      if (!options_.relative_to_step_start || !step_reference_) step_reference_ = rep.first;
     }
     rep.last = l2;
     rep.inner_iterations = it;
@@ -258,7 +255,7 @@ StepReport DualTimeSolver::iterate() {
       done = done && (l2[e] <= options_.absolute_tolerance || l2[e] <= options_.relative_tolerance * first ||
                       l2[e] <= rep.rounding_floor[e]);
     }
-    if (done) {
+    if (done && it >= options_.min_inner) {
       rep.converged = true;
       break;
     }
@@ -310,10 +307,33 @@ StepReport DualTimeSolver::iterate() {
 
 void DualTimeSolver::restart_trial() {
   q_ = q_n_;
+  trial_started_ = false;
+}
+
+std::optional<Vec5> DualTimeSolver::start_from_extrapolation() {
+  const bool first_call = !trial_started_;
+  trial_started_ = true;
+  if (!options_.extrapolated_start || !first_call || step_ == 0) return std::nullopt;
+  {
+    const ScopedSeconds residual_timer(timings_.residual);
+    unsteady_residual(q_, r_);
+  }
+  if (r_.find_non_finite(grid_)) return std::nullopt;  // the loop's first evaluation names it
+  const Vec5 reference = residual_norms(grid_, r_).l2;
+  for_each_real_cell(grid_, [&](int b, int, int, int, std::ptrdiff_t c) {
+    cell_q(q_.block(b), c) = 2.0 * cell_q(q_n_.block(b), c) - cell_q(q_nm1_.block(b), c);
+  });
+  if (q_.find_inadmissible(grid_)) {
+    log::debug("{} step {}: the extrapolated start 2Q^n - Q^(n-1) is not admissible; starting from Q^n",
+               options_.label, step_ + 1);
+    q_ = q_n_;
+  }
+  return reference;
 }
 
 void DualTimeSolver::commit() {
   step_reference_.reset();
+  trial_started_ = false;
   std::swap(q_nm1_, q_n_);
   q_n_ = q_;  // same sizes: no reallocation
   motion_.commit();
@@ -348,6 +368,7 @@ void DualTimeSolver::restore(const DualTimeState& s) {
                                    b, grid_.block(b).name()));
   motion_.restore(s.nodes_n, s.nodes_nm1, s.step);
   step_reference_.reset();
+  trial_started_ = false;
   step_ = s.step;
   time_ = s.time;
   q_n_ = s.q_n;
@@ -359,43 +380,6 @@ void DualTimeSolver::restore(const DualTimeState& s) {
   motion_.set_trial_at_rest(options_.dt, trial_order());
   geometry_moved_ = true;  // the metrics changed: rebuild what depends on them
   refresh_geometry(true);
-}
-
-// Backtracking on the Newton update (Dennis & Schnabel 1996 §6.3, step halving): the
-// merit is Σ_e (l2_e / reference_e)², the relative criterion's measure (momentum against
-// the largest first momentum residual). If the update just applied raised it, half of
-// that update is taken back (dq_ holds the update as applied) and the caller evaluates
-// R* again, at most options_.line_search times per Newton step; then the shortest update
-// is kept. Why: with GMRES close to an exact solve (40 vectors at M 0.02-0.05 on the wing
-// section) the undamped Newton step overshoots in the first steps, and the next ADI
-// factorisation meets a singular pivot; halving it keeps those runs going
-// (validation/heathcote/plunge_section.md).
-bool DualTimeSolver::backtrack_newton_update(const Vec5& l2, StepReport& rep) {
-  if (options_.inner_solver != InnerSolver::newton_krylov || options_.line_search == 0) return false;
-  const Vec5& ref = *step_reference_;
-  const double momentum = ref.segment<3>(1).maxCoeff();
-  auto merit = [&](const Vec5& v) {
-    double m = 0.0;
-    for (int e = 0; e < 5; ++e) {
-      const double f = e >= 1 && e <= 3 ? momentum : ref[e];
-      if (f > 0.0) m += (v[e] / f) * (v[e] / f);
-    }
-    return m;
-  };
-  if (!(merit(l2) > merit(rep.last)) || backtracks_ >= options_.line_search) {
-    backtracks_ = 0;
-    return false;
-  }
-  ++backtracks_;
-  ++rep.backtracks;
-  for_each_real_cell(grid_, [&](int b, int, int, int, std::ptrdiff_t c) {
-    auto d = cell_q(dq_.block(b), c);
-    d *= 0.5;
-    cell_q(q_.block(b), c) -= d;
-  });
-  log::debug("{} step {}: Newton update halved ({} of {}), merit {:.3e} -> {:.3e}", options_.label, rep.step,
-             backtracks_, options_.line_search, merit(rep.last), merit(l2));
-  return true;
 }
 
 void DualTimeSolver::allocate_work_fields(bool with_update) {
@@ -441,139 +425,6 @@ Vec5 DualTimeSolver::rounding_floor(const FlowField& r) {
   // flow) still carries the rounding of the others.
   floor.segment<3>(1).setConstant(floor.segment<3>(1).maxCoeff());
   return floor;
-}
-
-// One inexact Newton step on R*(Q) = 0 (Knoll & Keyes 2004): J ΔQ = −R*, J = ∂R*/∂Q
-// by forward differences of R*, solved by GMRES left-preconditioned with the AF-ADI
-// sweep P⁻¹ (the map r ↦ ΔQ of adi.hpp at the current state, r = −x: P⁻¹x ≈ J⁻¹x;
-// before the factors were kept, each product rebuilt it at the U_r the last perturbed
-// residual had left, a slightly different map per product).
-// Unknowns are scaled per variable by D = RMS of the first preconditioned update
-// P⁻¹(−R*), so that p, u and T increments of very different sizes (p ~ 1/(γM²), its
-// changes ~ ρu²) weigh alike in GMRES's norm; GMRES solves (P⁻¹ J D) y = P⁻¹(−R*) and
-// ΔQ = D y. With krylov.coarse_correction the preconditioner also solves the five
-// uniform modes exactly (UniformModeCorrection: P⁻¹ + Z E⁺ Zᵀ). q_ then gets ΔQ with
-// the positivity safeguard of the ADI update.
-int DualTimeSolver::newton_krylov_update(double time_coefficient, double ur_floor) {
-  const Eigen::Index n = real_cell_unknowns(grid_);
-  allocate_work_fields(true);
-  KrylovVector x0, r0;
-  pack_real_cells(grid_, q_, x0);
-  pack_real_cells(grid_, r_, r0);
-  KrylovVector z;
-  // The preconditioner is one map for the whole Newton step (the ADI operator at q_,
-  // with the residual's U_r and face speeds of R*(q_), just evaluated): factored once
-  // here, each GMRES product then costs substitutions only (AdiSolver::factor).
-  {
-    const ScopedSeconds factor_timer(timings_.preconditioner_factor);
-    adi_.factor(q_, dtau_, time_coefficient, ur_floor);
-  }
-  auto precondition = [&](const KrylovVector& v, KrylovVector& out) {
-    unpack_real_cells(grid_, -v, rp_);
-    const ScopedSeconds apply_timer(timings_.preconditioner_apply);
-    adi_.apply_factored(rp_, dq_);
-    pack_real_cells(grid_, dq_, out);
-  };
-  Vec5 scale = Vec5::Ones();  // the left-preconditioned unknowns' scaling D (right: none needed)
-  if (!options_.krylov.right_preconditioned) {
-    precondition(-r0, z);
-    scale.setZero();
-    for (Eigen::Index i = 0; i < n; i += 5) scale += z.segment<5>(i).cwiseAbs2();
-    scale = (scale / static_cast<double>(n / 5)).cwiseSqrt();
-    // A variable whose update is only rounding noise (w in a 2D flow: ~1e-17) must not
-    // be blown up to O(1) by its own scale: floor every scale at 1e-6 of the largest.
-    if (!scale.allFinite() || !(scale.maxCoeff() > 0.0)) scale.setOnes();
-    scale = scale.cwiseMax(1e-6 * scale.maxCoeff());
-  }
-  auto unscale = [&](const KrylovVector& y) {
-    KrylovVector v = y;
-    for (Eigen::Index i = 0; i < n; i += 5) v.segment<5>(i).array() *= scale.array();
-    return v;
-  };
-  // J v by a forward difference of R* (unscaled v); a failed residual evaluation fills
-  // `out` with NaN, which ends GMRES and is reported below.
-  auto jacobian = [&](const KrylovVector& v, KrylovVector& out) {
-    const double eps = difference_step(x0, v);
-    if (eps == 0.0) {
-      out.setZero(n);
-      return;
-    }
-    unpack_real_cells(grid_, x0 + eps * v, qp_);
-    try {
-      const ScopedSeconds residual_timer(timings_.jacobian_residual);
-      // U_r of R*(q_) held for the perturbed states (DualTimeOptions::frozen_jacobian_ur)
-      const FrozenReferenceVelocity frozen(residual_, options_.frozen_jacobian_ur);
-      unsteady_residual(qp_, rp_);
-    } catch (const NumericalError&) {
-      out.setConstant(n, std::numeric_limits<double>::quiet_NaN());
-      return;
-    }
-    pack_real_cells(grid_, rp_, out);
-    out = (out - r0) / eps;
-  };
-  auto apply = [&](const KrylovVector& y, KrylovVector& out) { jacobian(unscale(y), out); };
-  UniformModeCorrection coarse;
-  if (options_.krylov.coarse_correction) coarse.build(n, jacobian);
-  auto scaled_precondition = [&](const KrylovVector& v, KrylovVector& out) {
-    precondition(v, out);
-    coarse.add_to(v, out);
-    for (Eigen::Index i = 0; i < n; i += 5) out.segment<5>(i).array() /= scale.array();
-  };
-  KrylovVector b = -r0, y = KrylovVector::Zero(n);
-  KrylovReport kr;
-  if (options_.krylov.right_preconditioned) {
-    // Right preconditioning in the inner criterion's norm: rows weighted by
-    // W = 1/(V s_e), s_e the current L2 of R*/V of equation e (the momentum components
-    // sharing their largest, as in the criterion), so that GMRES minimises the very
-    // measure the step's convergence is judged by: (W J)(P⁻¹ W⁻¹) z = −W R*,
-    // ΔQ = P⁻¹ W⁻¹ z. The unknowns need no scaling D here (P⁻¹W⁻¹ z is a state change).
-    Vec5 s = residual_norms(grid_, r_).l2;
-    s.segment<3>(1).setConstant(s.segment<3>(1).maxCoeff());
-    if (!s.allFinite() || !(s.maxCoeff() > 0.0)) s.setOnes();
-    s = s.cwiseMax(1e-12 * s.maxCoeff());  // an identically zero equation (w in 2D) keeps a finite weight
-    KrylovVector w(n);
-    Eigen::Index at = 0;
-    for (const auto& blk : grid_.blocks())
-      for (int k = 0; k < blk.nk(); ++k)
-        for (int j = 0; j < blk.nj(); ++j)
-          for (int i = 0; i < blk.ni(); ++i, at += 5)
-            w.segment<5>(at) = (1.0 / blk.volume(i, j, k)) * s.cwiseInverse();
-    KrylovVector unweighted(n);
-    auto weighted_jacobian = [&](const KrylovVector& v, KrylovVector& out) {
-      jacobian(v, out);
-      out.array() *= w.array();
-    };
-    auto weighted_precondition = [&](const KrylovVector& v, KrylovVector& out) {
-      unweighted = v.cwiseQuotient(w);
-      precondition(unweighted, out);
-      coarse.add_to(unweighted, out);
-    };
-    b.array() *= w.array();
-    kr = solve_gmres(n, weighted_jacobian, weighted_precondition, b, y, options_.krylov);
-    if (!y.allFinite()) throw NumericalError("GMRES produced a non-finite Newton update");
-    unpack_real_cells(grid_, y, dq_);
-  } else {
-    kr = solve_gmres(n, apply, scaled_precondition, b, y, options_.krylov);
-    if (!y.allFinite()) throw NumericalError("GMRES produced a non-finite Newton update");
-    unpack_real_cells(grid_, unscale(y), dq_);
-  }
-  // its measure: ‖W(b − J x)‖ (right) or ‖P⁻¹(b − J x)‖ (left), relative to the start
-  log::debug("{} step {}: GMRES {} products, its residual measure reduced to {:.3e}{}", options_.label,
-             step_ + 1, kr.iterations, kr.relative_error, kr.converged ? "" : " (at the product cap)");
-  // unfrozen, the residual evaluations above left the residual's U_r at perturbed states:
-  // restore it (frozen, it is still the U_r of q_)
-  bcs_.apply(grid_, q_);
-  if (!options_.frozen_jacobian_ur) residual_.update_reference_velocity(q_);
-  for_each_real_cell(grid_, [&](int blk, int, int, int, std::ptrdiff_t c) {
-    const Vec5 d = cell_q(dq_.block(blk), c);
-    auto qc = cell_q(q_.block(blk), c);
-    double s = 1.0;  // at most a 50% decrease of p or T per update, as in adi.cpp
-    if (d[kP] < -0.5 * qc[kP]) s = std::min(s, -0.5 * qc[kP] / d[kP]);
-    if (d[kT] < -0.5 * qc[kT]) s = std::min(s, -0.5 * qc[kT] / d[kT]);
-    qc += s * d;
-    cell_q(dq_.block(blk), c) = s * d;  // the applied update (line search)
-  });
-  return kr.iterations;
 }
 
 }  // namespace fsi::fluid

@@ -64,6 +64,12 @@ struct DualTimeOptions {
   double dt = 0.0;          ///< physical time step Δt (> 0; constant over the run)
   double start_time = 0.0;  ///< t_0
   int max_inner = 50;       ///< cap on inner (pseudo-time) iterations per step (≥ 1)
+  /// Inner iterations every iterate() call does before its convergence test may stop it
+  /// (0 ≤ min_inner ≤ max_inner). A coupling sub-iteration judged against the step's
+  /// first residual (relative_to_step_start) can meet the criterion on the moved grid
+  /// without an update; then the fluid's answer to the new interface is the old state and
+  /// the quasi-Newton coupling sees no response. 1 makes every sub-iteration respond.
+  int min_inner = 0;
   /// Relative criterion: every equation's L2 of R*/V dropped by this factor from the
   /// first inner iteration of the step (in (0, 1)).
   double relative_tolerance = 1e-6;
@@ -109,6 +115,13 @@ struct DualTimeOptions {
   /// step warm-started from the previous one, whose small first residual would make a
   /// per-call drop demand ever more absolute convergence. Off: each call's own.
   bool relative_to_step_start = false;
+  /// The first iterate() of a step starts from the linear extrapolation
+  /// 2Qⁿ − Qⁿ⁻¹ (per cell, primitive variables; the cells move with the grid) instead of
+  /// Qⁿ, where that state is admissible everywhere. The relative criterion still refers
+  /// to R*(Qⁿ) on the trial grid (one extra residual per step), so the converged
+  /// tolerance is the same and only the start is closer: an O(Δt²) start error against
+  /// O(Δt) for a smooth flow. Off: Qⁿ (and on the first step, which has no Qⁿ⁻¹).
+  bool extrapolated_start = false;
   bool bdf1_first_step = true;       ///< first step BDF1 (else BDF2 with Q^{−1} = Q^0 and x^{−1} = x^0)
   bool fail_on_unconverged = false;  ///< throw NumericalError for a step not converged at max_inner
   std::string label = "unsteady";    ///< log label
@@ -126,7 +139,10 @@ struct StepReport {
   int krylov_iterations = 0;  ///< GMRES matrix-vector products in all (newton_krylov)
   int backtracks = 0;         ///< Newton updates halved by the line search (newton_krylov)
   bool converged = false;
-  Vec5 first = Vec5::Zero();           ///< L2 of R*/V per equation before the first inner iteration
+  Vec5 first = Vec5::Zero();  ///< L2 of R*/V per equation before the first inner iteration
+  /// ... at the state the inner iterations started from: = first, except for
+  /// extrapolated_start's first call of a step (first is then R*(Qⁿ)'s, the reference)
+  Vec5 start = Vec5::Zero();
   Vec5 last = Vec5::Zero();            ///< ... after the last one
   Vec5 rounding_floor = Vec5::Zero();  ///< the rounding criterion's level per equation
   /// Largest over the equations of last/first (0 where first = 0; a momentum component
@@ -228,6 +244,9 @@ class DualTimeSolver {
   // One Newton-Krylov update of q_ from r_ = R*(q_); returns the GMRES products used.
   int newton_krylov_update(double time_coefficient, double ur_floor);
   void store_committed_sums();
+  // extrapolated_start on the step's first iterate(): R*(Qⁿ)'s L2 (the criterion's
+  // reference), q_ ← 2Qⁿ − Qⁿ⁻¹ if admissible; nullopt where it does not apply.
+  std::optional<Vec5> start_from_extrapolation();
 
   MultiblockGrid& grid_;
   Residual& residual_;
@@ -246,6 +265,7 @@ class DualTimeSolver {
   bool geometry_moved_ = false;         // the grid has moved at some step (metrics-derived data to refresh)
   int backtracks_ = 0;                  // halvings of the current Newton update
   std::optional<Vec5> step_reference_;  // relative_to_step_start: first residual of the step
+  bool trial_started_ = false;          // iterate() has run on this trial step (extrapolated_start)
   DualTimeTimings timings_;
 };
 

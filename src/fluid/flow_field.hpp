@@ -30,6 +30,19 @@ inline bool parallel_worthwhile(const BlockLayout& layout) {
   return layout.cell_count() >= 16384;
 }
 
+/// f(b, i, j, k, c) for every real cell c = (i, j, k) (linear index c) of every block b,
+/// serially, block by block, i fastest.
+template <class F>
+void for_each_real_cell(const MultiblockGrid& grid, F&& f) {
+  for (int b = 0; b < grid.block_count(); ++b) {
+    const auto& blk = grid.block(b);
+    const auto& lay = blk.layout();
+    for (int k = 0; k < blk.nk(); ++k)
+      for (int j = 0; j < blk.nj(); ++j)
+        for (int i = 0; i < blk.ni(); ++i) f(b, i, j, k, lay.index(i, j, k));
+  }
+}
+
 /// A cell named for messages.
 struct CellLocation {
   int block = 0;

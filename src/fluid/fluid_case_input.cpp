@@ -389,6 +389,13 @@ void apply_bc_tables(const CaseFile& c, const MultiblockGrid& grid, const FreeSt
 void declare_inner_keys(CaseSchema& s) {
   s.add(integer_key("inner.max_iterations", "inner (pseudo-time) iterations per step at most", 30))
       .range(1, 100000);
+  s.add(integer_key(
+            "inner.min_iterations",
+            "inner iterations every step (and every coupling sub-iteration) does before the "
+            "convergence test may stop it (<= max_iterations; 1 with relative_to_step_start makes each "
+            "sub-iteration respond to the moved interface)",
+            0))
+      .range(0, 100000);
   s.add(real_key("inner.relative_tolerance", "inner convergence: residual drop of every equation", "", 1e-3))
       .open_range(0.0, 1.0);
   s.add(real_key("inner.absolute_tolerance", "inner convergence: L2 of R*/V of every equation", "", 1e-12))
@@ -443,6 +450,10 @@ void declare_inner_keys(CaseSchema& s) {
                  "the step (else each sub-iteration's own; measured: 11 % fewer GMRES products with Aitken, "
                  "IQN-ILS diverging on the noisier loads — validation/heathcote/fsi_plunge.md)",
                  false));
+  s.add(bool_key("inner.extrapolated_start",
+                 "each step's inner iterations start from 2Q^n - Q^(n-1) (the criterion still refers to "
+                 "R*(Q^n)); else from Q^n",
+                 false));
   s.add(bool_key("inner.bdf1_first_step", "first step by BDF1 (else BDF2 from rest)", true));
   s.add(bool_key("inner.fail_on_unconverged", "stop (exit 3) at a step not converged at max_iterations",
                  false));
@@ -452,6 +463,9 @@ DualTimeOptions read_dual_time_options(const CaseFile& c, double dt, const std::
   DualTimeOptions o;
   o.dt = dt;
   o.max_inner = static_cast<int>(c.integer("inner.max_iterations"));
+  o.min_inner = static_cast<int>(c.integer("inner.min_iterations"));
+  if (o.min_inner > o.max_inner)
+    c.fail("inner.min_iterations", fmt::format("exceeds inner.max_iterations = {}", o.max_inner));
   o.relative_tolerance = c.real("inner.relative_tolerance");
   o.absolute_tolerance = c.real("inner.absolute_tolerance");
   o.cfl = c.real("inner.cfl");
@@ -459,6 +473,7 @@ DualTimeOptions read_dual_time_options(const CaseFile& c, double dt, const std::
   o.cfl_ramp = static_cast<int>(c.integer("inner.cfl_ramp"));
   o.bdf1_first_step = c.boolean("inner.bdf1_first_step");
   o.relative_to_step_start = c.boolean("inner.relative_to_step_start");
+  o.extrapolated_start = c.boolean("inner.extrapolated_start");
   o.inner_solver =
       c.string("inner.solver") == "newton_krylov" ? InnerSolver::newton_krylov : InnerSolver::adi;
   o.krylov.restart = o.krylov.max_iterations = static_cast<int>(c.integer("inner.krylov_vectors"));

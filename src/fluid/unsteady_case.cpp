@@ -220,7 +220,8 @@ std::uint64_t fingerprint(const CaseFile& c, const MultiblockGrid& grid, const F
                    o.cfl, o.cfl_start, o.cfl_ramp, o.bdf1_first_step);
   s += fmt::format("{}|{}|{}|{}|{}|{}|", static_cast<int>(o.inner_solver), o.krylov.restart,
                    o.krylov.tolerance, o.rounding_floor, o.pseudo_time_length, o.krylov.coarse_correction);
-  s += fmt::format("{}|{}|{}|", o.line_search, o.krylov.right_preconditioned, o.frozen_jacobian_ur);
+  s += fmt::format("{}|{}|{}|{}|{}|", o.line_search, o.krylov.right_preconditioned, o.frozen_jacobian_ur,
+                   o.min_inner, o.extrapolated_start);
   s += motion + fmt::format("|{}", c.real("initial.lift_velocity"));
   std::uint64_t h = io::fnv1a64({reinterpret_cast<const unsigned char*>(s.data()), s.size()});
   for (const auto& blk : grid.blocks()) {

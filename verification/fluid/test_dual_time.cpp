@@ -350,12 +350,13 @@ TEST(DualTime, TranslatingGridEqualsFixedGridWithRelativeFreeStream) {
   }
 }
 
-TEST(DualTime, RedoOfAStepAndRestartReproduceTheCommittedPath) {
+static void redo_and_restart(bool extrapolated) {
   const FreeStream fs = free_stream(0.3, 100.0);
   BoxSpec s = distorted_spec(4);
   DualTimeOptions o;
   o.dt = 0.05;
   o.max_inner = 10;
+  o.extrapolated_start = extrapolated;
   const auto init = [&](const MultiblockGrid& g) {
     FlowField q(g, fs.primitive);
     q.set_from_function(g, [&](const Vec3& x) { return wavy_state(fs, x); });
@@ -374,7 +375,12 @@ TEST(DualTime, RedoOfAStepAndRestartReproduceTheCommittedPath) {
     direct.solver->commit();
     // the coupling's path: a first guess of the grid, then the corrected one
     redo.solver->set_trial_grid(a);
-    redo.solver->iterate();
+    const StepReport guess = redo.solver->iterate();
+    // the step's first call extrapolates (from the second step on): it starts elsewhere
+    // than Qⁿ, whose residual stays the reference
+    EXPECT_EQ(guess.start == guess.first, !extrapolated || n == 0) << "step " << n + 1;
+    const StepReport again = redo.solver->iterate();  // the same trial: from its iterate
+    EXPECT_EQ(again.start, again.first);
     redo.solver->set_trial_grid(b);
     redo.solver->restart_trial();
     redo.solver->iterate();
@@ -395,6 +401,16 @@ TEST(DualTime, RedoOfAStepAndRestartReproduceTheCommittedPath) {
   EXPECT_EQ(restarted.solver->step(), 5);
   EXPECT_EQ(test::max_difference(*direct.grid, direct.solver->solution(), restarted.solver->solution(), sc),
             0.0);
+}
+
+// With extrapolated_start too: restart_trial() makes the redo extrapolate again from
+// the committed levels (bit for bit as the direct path), and a second iterate() on the
+// same trial continues from its iterate (no second extrapolation: start = first).
+TEST(DualTime, RedoOfAStepAndRestartReproduceTheCommittedPath) {
+  for (bool extrapolated : {false, true}) {
+    SCOPED_TRACE(extrapolated ? "extrapolated start" : "start from Q^n");
+    redo_and_restart(extrapolated);
+  }
 }
 
 TEST(DualTime, UnconvergedStepIsReportedNotSilentlyAccepted) {
@@ -427,14 +443,17 @@ TEST(DualTime, UnconvergedStepIsReportedNotSilentlyAccepted) {
 // relative_to_step_start: a redo of a step (a coupling sub-iteration) measures its drop
 // from the step's first residual. Redone on the same grid from its own converged
 // state, the step is then converged at once; measured from the redo's own (already
-// small) start it needs further inner iterations.
+// small) start it needs further inner iterations. With min_inner = 1 the redo does
+// exactly one update, and that update lowers the residual (the fluid responds to a
+// sub-iteration even when the step-start criterion alone would accept it unchanged).
 TEST(DualTime, RelativeCriterionAgainstTheStepStartAcceptsAConvergedRedo) {
   const FreeStream fs = free_stream(0.3, 100.0);
   const NodeMap b = bubble_deformation(0.05);
-  const auto redo_iterations = [&](bool step_start) {
+  const auto redo = [&](bool step_start, int min_inner) {
     DualTimeOptions o;
     o.dt = 0.05;
     o.max_inner = 40;
+    o.min_inner = min_inner;
     o.relative_tolerance = 1e-3;
     o.absolute_tolerance = 0.0;
     o.rounding_floor = 0.0;
@@ -446,12 +465,17 @@ TEST(DualTime, RelativeCriterionAgainstTheStepStartAcceptsAConvergedRedo) {
     run.solver->set_trial_grid(b);
     EXPECT_TRUE(run.solver->iterate().converged);
     run.solver->set_trial_grid(b);  // the same grid again: the trial is already converged
-    const StepReport redo = run.solver->iterate();
-    EXPECT_TRUE(redo.converged);
-    return redo.inner_iterations;
+    const StepReport r = run.solver->iterate();
+    EXPECT_TRUE(r.converged);
+    return r;
   };
-  EXPECT_EQ(redo_iterations(true), 0);
-  EXPECT_GT(redo_iterations(false), 0);
+  EXPECT_EQ(redo(true, 0).inner_iterations, 0);
+  EXPECT_GT(redo(false, 0).inner_iterations, 0);
+  const StepReport once = redo(true, 1);
+  EXPECT_EQ(once.inner_iterations, 1);
+  // One ADI iteration at CFL 20 reduces every equation's residual (it reduced them
+  // by 1e-3 within the first call); a factor 0.9 is far from that contraction.
+  for (int e = 0; e < 5; ++e) EXPECT_LT(once.last[e], 0.9 * once.first[e]) << "equation " << e;
 }
 
 TEST(DualTime, BadInputIsNamed) {
@@ -473,6 +497,11 @@ TEST(DualTime, BadInputIsNamed) {
   o.max_inner = 0;
   expect_input_error(o, "max_inner = 0");
   o.max_inner = 5;
+  o.min_inner = 6;
+  expect_input_error(o, "min_inner = 6");
+  o.min_inner = -1;
+  expect_input_error(o, "min_inner = -1");
+  o.min_inner = 0;
   o.relative_tolerance = 1.5;
   expect_input_error(o, "relative_tolerance");
   // a motion that inverts a cell: named block, cell and step; the solver keeps its state

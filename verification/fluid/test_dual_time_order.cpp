@@ -34,6 +34,7 @@ struct Study {
   bool coarse_correction = false;     // newton_krylov: UniformModeCorrection
   bool right_preconditioned = false;  // newton_krylov: GMRES in the criterion's norm
   bool frozen_ur = false;             // newton_krylov: U_r held in the Jacobian products
+  bool extrapolated_start = false;    // each step starts from 2Q^n - Q^(n-1)
   double relative_tolerance = 1e-9;
   double absolute_tolerance = 1e-12;
   double rounding_floor = 2.0;  // DualTimeOptions' default
@@ -54,6 +55,9 @@ struct Solution {
   FlowField q;
   std::unique_ptr<MultiblockGrid> grid;
   double mean_inner = 0.0;
+  // mean over the steps after the first of max_e start_e/first_e (momentum against the
+  // largest first momentum residual): how close to the step's solution the iterations start
+  double mean_start_ratio = 0.0;
 };
 
 FreeStream vortex_stream(double mach) {
@@ -111,6 +115,7 @@ Solution solve(const Study& st, int steps) {
     o.krylov.right_preconditioned = st.right_preconditioned;
     o.frozen_jacobian_ur = st.frozen_ur;
   }
+  o.extrapolated_start = st.extrapolated_start;
   // Inner tolerance far below the temporal error of the finest compared level (~1e-5):
   // the measured order is then BDF2's, not the inner iterations' floor (unsteady.md §1).
   o.relative_tolerance = st.relative_tolerance;
@@ -120,8 +125,17 @@ Solution solve(const Study& st, int steps) {
   DualTimeSolver solver(*out.grid, res, bcs, q0, o);
   const NodeMap plunge = plunge_motion(Vec3(0.0, 1.0, 0.0), 0.1, 1.0 / st.t_end);
   long inner = 0;
-  for (int n = 0; n < steps; ++n) inner += solver.advance(st.plunge ? &plunge : nullptr).inner_iterations;
+  double ratios = 0.0;
+  for (int n = 0; n < steps; ++n) {
+    const StepReport r = solver.advance(st.plunge ? &plunge : nullptr);
+    inner += r.inner_iterations;
+    if (n == 0) continue;
+    StepReport at_start = r;
+    at_start.last = r.start;
+    ratios += at_start.drop();
+  }
   out.mean_inner = static_cast<double>(inner) / steps;
+  out.mean_start_ratio = steps > 1 ? ratios / (steps - 1) : 0.0;
   out.q = solver.solution();
   return out;
 }
@@ -225,6 +239,40 @@ TEST(DualTimeOrder, RightPreconditioningAndFrozenUrLeaveTheStepSolution) {
     fsi::testing::report(name, "mean Newton steps per step", b.mean_inner, 0.0, true);
   }
   fsi::testing::report("vortex M0.05 N=16, left", "mean Newton steps per step", a.mean_inner, 0.0, true);
+}
+
+// extrapolated_start: each step's iterations start from 2Qⁿ − Qⁿ⁻¹, whose error is
+// O(Δt²) against O(Δt) for Qⁿ in the resolved (convected) part of the flow, so the
+// start residual relative to R*(Qⁿ) falls with Δt: order ≥ 0.8 from N = 16 to 32
+// (1 expected; measured 1.6). It is not below 1 at N = 16 (measured 2.6): at cΔt/Δx = 4
+// the stiff acoustic part of R*, which BDF2 damps rather than resolves, is amplified by
+// the extrapolation; the Newton steps still fall (7.2 → 6.6 per step), and at N = 32 both
+// the ratio (0.84) and the steps (5.1 → 4.4). The criterion still refers to R*(Qⁿ), so
+// the step's solution is the same to the inner tolerance (1e-9 relative: ~1e-8 of |u∞|,
+// as above).
+TEST(DualTimeOrder, ExtrapolatedStartIsCloserByOrderDtAndLeavesTheStepSolution) {
+  Study plain = low_mach_study(0.05, false);
+  plain.right_preconditioned = plain.frozen_ur = true;
+  Study extrapolated = plain;
+  extrapolated.extrapolated_start = true;
+  std::vector<double> ratio;
+  for (int steps : {16, 32}) {
+    const Solution a = solve(plain, steps);
+    const Solution b = solve(extrapolated, steps);
+    const std::string name = "vortex M0.05 N=" + std::to_string(steps) + ", extrapolated start";
+    EXPECT_TRUE(fsi::testing::report_at_most(name + " vs Q^n start", "RMS velocity difference",
+                                             velocity_error(*a.grid, a.q, b.q), 1e-7));
+    fsi::testing::report(name, "mean start residual / R*(Q^n)", b.mean_start_ratio, 0.0, true);
+    fsi::testing::report(name, "mean Newton steps per step", b.mean_inner, 0.0, true);
+    fsi::testing::report("vortex M0.05 N=" + std::to_string(steps) + ", Q^n start",
+                         "mean Newton steps per step", a.mean_inner, 0.0, true);
+    EXPECT_LT(b.mean_inner, a.mean_inner);
+    EXPECT_NEAR(a.mean_start_ratio, 1.0, 1e-12);  // without: the start is Q^n itself
+    ratio.push_back(b.mean_start_ratio);
+  }
+  EXPECT_TRUE(fsi::testing::report_at_least("vortex M0.05 N=16/32, extrapolated start",
+                                            "order in dt of the start residual",
+                                            std::log2(ratio[0] / ratio[1]), 0.8));
 }
 
 // Why Newton-Krylov at low Mach: on the first M = 0.05 step (16², Δt = T/16, cΔt/Δx

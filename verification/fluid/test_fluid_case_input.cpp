@@ -124,6 +124,9 @@ rounding_floor = 3.5
 pseudo_time_length = 0.25
 krylov_right_preconditioned = false
 krylov_frozen_ur = false
+min_iterations = 2
+relative_to_step_start = true
+extrapolated_start = true
 )",
                                       "input.toml", s);
   const DualTimeOptions o = read_dual_time_options(c, 0.1, "t");
@@ -135,6 +138,9 @@ krylov_frozen_ur = false
   EXPECT_EQ(o.pseudo_time_length, 0.25);
   EXPECT_FALSE(o.krylov.right_preconditioned);
   EXPECT_FALSE(o.frozen_jacobian_ur);
+  EXPECT_EQ(o.min_inner, 2);
+  EXPECT_TRUE(o.relative_to_step_start);
+  EXPECT_TRUE(o.extrapolated_start);
   EXPECT_FALSE(DualTimeOptions{}.krylov.coarse_correction);  // off unless asked for
   // right preconditioning and the frozen U_r are the defaults, in the options and the case files
   EXPECT_TRUE(DualTimeOptions{}.krylov.right_preconditioned);
@@ -143,4 +149,16 @@ krylov_frozen_ur = false
   const DualTimeOptions od = read_dual_time_options(d, 0.1, "t");
   EXPECT_TRUE(od.krylov.right_preconditioned);
   EXPECT_TRUE(od.frozen_jacobian_ur);
+  EXPECT_EQ(od.min_inner, 0);
+  EXPECT_FALSE(od.extrapolated_start);
+  // min_iterations above max_iterations is named on input
+  const auto bad = fsi::CaseFile::parse(std::string("[case]\ntype = \"any\"\n") + kCylinder +
+                                            "[inner]\nmax_iterations = 3\nmin_iterations = 4\n",
+                                        "input.toml", s);
+  try {
+    read_dual_time_options(bad, 0.1, "t");
+    FAIL() << "no error";
+  } catch (const fsi::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("inner.min_iterations"), std::string::npos) << e.what();
+  }
 }
