@@ -14,7 +14,8 @@
 //   fluid      [flow] mach, inviscid, prandtl, gamma (Re and its length are derived
 //              from [water], giving them is an error); [grid] [[fluid_bc]] [numerics]
 //              [inner] as fluid_unsteady (its [[bc]]); inner.relative_to_step_start
-//              measures every sub-iteration's drop from the step's first residual
+//              measures every sub-iteration's drop from the step's first residual,
+//              inner.min_iterations = 1 makes each sub-iteration do a Newton step
 //   water      [water] density, kinematic_viscosity, speed U, length_unit (metres per
 //              grid unit): Re = U c / ν, and the unit map of dimensional_fluid.hpp
 //   motion     [motion] amplitude z0 [m], one of frequency [Hz] | kG | kG_list

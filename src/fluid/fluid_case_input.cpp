@@ -445,11 +445,13 @@ void declare_inner_keys(CaseSchema& s) {
                  "L of the pseudo-time floor U_r >= L/(pi dt) in the pseudo-time term only (0: off)", "",
                  0.0))
       .non_negative();
-  s.add(bool_key("inner.relative_to_step_start",
-                 "coupled cases: the relative criterion of every sub-iteration against the first residual of "
-                 "the step (else each sub-iteration's own; measured: 11 % fewer GMRES products with Aitken, "
-                 "IQN-ILS diverging on the noisier loads — validation/heathcote/fsi_plunge.md)",
-                 false));
+  s.add(bool_key(
+      "inner.relative_to_step_start",
+      "coupled cases: the relative criterion of every sub-iteration against the first residual of "
+      "the step (else each sub-iteration's own); with min_iterations = 1 and IQN-ILS reuse 41 % fewer "
+      "GMRES products per coupled step on the coarse wing, alone it stalled IQN-ILS "
+      "(validation/heathcote/fsi_plunge.md)",
+      false));
   s.add(bool_key("inner.extrapolated_start",
                  "each step's inner iterations start from 2Q^n - Q^(n-1) (the criterion still refers to "
                  "R*(Q^n)); else from Q^n",

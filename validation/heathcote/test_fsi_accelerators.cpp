@@ -1,12 +1,14 @@
 // Issue 12, "sub-iterations per step: Aitken vs IQN-ILS": the shipped flexible-wing
 // coupled case (cases/heathcote/flexible_fsi.toml) reduced to the tiny wing grid
 // (3,840 cells), a 4 × 8 plate and half a period at 16 steps per period from rest, run
-// with IQN-ILS (the case's settings: no reused columns) and with Aitken (ω_max 0.5).
-// Asserted: every step of both converges; IQN-ILS needs no more sub-iterations per step
-// on average than Aitken (measured 5.5 against 6.8, validation/heathcote/fsi_plunge.md);
+// with IQN-ILS (the case's settings: 4 reused steps, filter 1e-2; every sub-iteration's
+// fluid solve judged from the step's first residual, at least one Newton step) and with
+// Aitken (ω_max 0.5). Asserted: every step of both converges; IQN-ILS needs no more
+// sub-iterations per step on average than Aitken (measured 5.0 against 6.4; 5.5 against
+// 6.8 with the earlier per-call criterion and no reuse, validation/heathcote/fsi_plunge.md);
 // both reach the same coupled solution (tip histories within 1e-3 of the tip's range:
 // the interface tolerance is 1e-4 relative, so two accelerators may differ by a few
-// times that). Label long (about 2.5 min on one core).
+// times that; measured 2.8e-5). Label long (about 1.3 min on one core).
 #include <gtest/gtest.h>
 
 #include <algorithm>

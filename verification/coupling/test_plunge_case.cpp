@@ -199,8 +199,8 @@ TEST(PlungeCase, ConvergesWithWaterUnitsAndRestartsBitForBit) {
   // Restart: 2 steps, then --restart to 3: the same bytes.
   run(case_text(2.0 / 16.0), part);
   run(case_text(3.0 / 16.0), part, true);
-  for (const char* f : {"wing_history.csv", "wing_summary.csv", "wing.checkpoint"})
-    EXPECT_TRUE(bytes(full / f) == bytes(part / f)) << f << " differs after a restart";
+  for (const char* file : {"wing_history.csv", "wing_summary.csv", "wing.checkpoint"})
+    EXPECT_TRUE(bytes(full / file) == bytes(part / file)) << file << " differs after a restart";
   // Another structure: the checkpoint is refused as another case's.
   try {
     run(case_text(4.0 / 16.0, "", 70e9), part, true);
