@@ -23,3 +23,6 @@ add_test(NAME rigid_sweep_script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE
 set_tests_properties(rigid_sweep_script PROPERTIES LABELS "unit" TIMEOUT 120)
 add_test(NAME fsi_periods_script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_fsi_periods.py)
 set_tests_properties(fsi_periods_script PROPERTIES LABELS "unit" TIMEOUT 120)
+# The coupled sweep post-processor (fsi_sweep.py) on synthetic runs with known statistics and trend verdicts.
+add_test(NAME fsi_sweep_script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_fsi_sweep.py)
+set_tests_properties(fsi_sweep_script PROPERTIES LABELS "unit" TIMEOUT 120)

@@ -52,6 +52,34 @@ def wet_mode(ratio, lag_deg, participation):
     return (1.0 / r, zeta) if zeta >= 0.0 else None
 
 
+COLUMNS = ["period", "end_t_over_T", "steps", "mean_C_T", "mean_C_P", "mean_C_P_root", "tip_amplitude_ratio",
+           "tip_phase_lag_deg", "wet_frequency_hz", "wet_damping_ratio", "mean_subiterations"]
+
+
+def period_table(h, f, phase=0.0, participation=1.566):
+    """Rows (lists in COLUMNS order) of the complete windows t/T in (phase + k, phase + k + 1] of history h."""
+    omega = 2.0 * math.pi * f
+    t = h["time"]
+    period = np.floor((t * f - phase) * (1.0 - 1e-9) - 1e-9).astype(int)
+    table = []
+    if period.max() < 0:
+        return table
+    full = max(int(np.round(sel.sum())) for sel in (period == p for p in range(period.max() + 1)))
+    for p in range(period.max() + 1):
+        sel = period == p
+        n = int(sel.sum())
+        if n < 3 or n < 0.99 * full:  # an incomplete last period
+            continue
+        ar, pr = first_harmonic(t[sel], h["root_z"][sel], omega)
+        at, pt = first_harmonic(t[sel], h["tip_z"][sel], omega)
+        lag = (math.degrees(pr - pt) + 180.0) % 360.0 - 180.0
+        wet = wet_mode(at / ar, lag, participation)
+        table.append([p + 1, p + 1 + phase, n, h["C_T"][sel].mean(), h["C_P"][sel].mean(), h["C_P_root"][sel].mean(),
+                      at / ar, lag, f * wet[0] if wet else float("nan"), wet[1] if wet else float("nan"),
+                      h["subiterations"][sel].mean()])
+    return table
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("history")
@@ -69,25 +97,8 @@ def main():
         if not os.path.exists(summary):
             raise SystemExit(f"no {summary}: give --frequency")
         f = float(read(summary)["frequency_hz"][0])
-    omega = 2.0 * math.pi * f
-    t = h["time"]
-    period = np.floor((t * f - a.phase) * (1.0 - 1e-9) - 1e-9).astype(int)
-    cols = ["period", "end_t_over_T", "steps", "mean_C_T", "mean_C_P", "mean_C_P_root", "tip_amplitude_ratio",
-            "tip_phase_lag_deg", "wet_frequency_hz", "wet_damping_ratio", "mean_subiterations"]
-    table = []
-    full = max(int(np.round(sel.sum())) for sel in (period == p for p in range(period.max() + 1)))
-    for p in range(period.max() + 1):
-        sel = period == p
-        n = int(sel.sum())
-        if n < 3 or n < 0.99 * full:  # an incomplete last period
-            continue
-        ar, pr = first_harmonic(t[sel], h["root_z"][sel], omega)
-        at, pt = first_harmonic(t[sel], h["tip_z"][sel], omega)
-        lag = (math.degrees(pr - pt) + 180.0) % 360.0 - 180.0
-        wet = wet_mode(at / ar, lag, a.participation)
-        table.append([p + 1, p + 1 + a.phase, n, h["C_T"][sel].mean(), h["C_P"][sel].mean(), h["C_P_root"][sel].mean(), at / ar,
-                      lag, f * wet[0] if wet else float("nan"), wet[1] if wet else float("nan"),
-                      h["subiterations"][sel].mean()])
+    table = period_table(h, f, a.phase, a.participation)
+    cols = COLUMNS
     print(" ".join(f"{c:>18s}" for c in cols))
     for i, row in enumerate(table):
         print(" ".join(f"{v:18.5g}" for v in row))

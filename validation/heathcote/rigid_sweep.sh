@@ -32,6 +32,7 @@ mkdir -p "$out"
 bin="$(mktemp "$out/.fsi.XXXXXX")"
 trap 'rm -f "$bin"' EXIT
 cp "$fsi" "$bin"
+chmod u+x "$bin"
 for kg in "${kgs[@]}"; do
   read -r f mach periods < <(awk -v k="$kg" 'BEGIN {
       if (!(k > 0)) exit 1;

@@ -1,0 +1,240 @@
+#!/usr/bin/python3
+"""Sweep table of the coupled Heathcote wings over kG (runs written by validation/heathcote/fsi_sweep.sh).
+
+Usage:
+    /usr/bin/python3 validation/heathcote/fsi_sweep.py OUTDIR [--csv table.csv] [--png table.png]
+        [--rigid validation/heathcote/results/rigid_wing_sweep.csv] [--trends]
+
+OUTDIR holds <wing>/kG<kG>/ folders (wing flexible or highly_flexible) with <wing>_fsi.toml (its [flow] mach
+and [time] periods are read back), <wing>_fsi_history.csv and <wing>_fsi_summary.csv (frequency_hz) from
+src/coupling/plunge_case.cpp. Per run the windows are those of fsi_periods.py with the phase set so that the
+last window ends at the run's end (periods 2.75: windows t/T 0.75-1.75 and 1.75-2.75). The table row is the
+last window: mean C_T, mean C_P, eta = C_T/C_P, tip amplitude ratio and lag behind the root (first-harmonic
+fits), the single-mode wet first-bending estimate, mean sub-iterations, the steps whose coupling or fluid solve
+did not converge, and dCT_pct / dtip_pct / dlag_deg, the change from the window before (how periodic the point
+is; empty where the run has one window).
+
+Tip lag: fsi_periods.py wraps it into (-180, 180]; along a wing's sweep it is unwrapped in increasing kG, each
+value moved by a multiple of 360 deg to lie within 180 deg of the previous kG's, starting from the wrapped
+value at the lowest kG. This assumes the lag changes by less than 180 deg between neighbouring kG of the list.
+
+--trends prints the seed's observations (heathcote.md section 4: Cho et al. 2019, section 4) that the table can
+decide, each with its criterion, the figures and "reproduced" or "not reproduced". Criteria are stated where
+they are printed; a trend whose kG points are missing is "undecided".
+"""
+import argparse
+import csv
+import math
+import os
+import re
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fsi_periods  # noqa: E402
+
+WINGS = ("flexible", "highly_flexible")
+COLUMNS = ["wing", "kG", "mach", "window_end_t_over_T", "steps", "mean_C_T", "mean_C_P", "efficiency",
+           "tip_amplitude_ratio", "tip_phase_lag_deg", "wet_frequency_hz", "wet_damping_ratio", "mean_subiterations",
+           "unconverged_coupling_steps", "unconverged_fluid_steps", "dCT_pct", "dtip_pct", "dlag_deg"]
+
+
+def toml_number(text, section, key):
+    """The number of `key = ...` inside [section] of a case file (no TOML parser in Debian's python3 < 3.11)."""
+    m = re.search(rf"^\[{re.escape(section)}\]\s*$(.*?)(?=^\[|\Z)", text, re.M | re.S)
+    if m:
+        k = re.search(rf"^{key}\s*=\s*([-+0-9.eE]+)", m.group(1), re.M)
+        if k:
+            return float(k.group(1))
+    raise SystemExit(f"no '{key} = <number>' in [{section}] of the case file")
+
+
+def run_row(wing, kg, folder):
+    name = f"{wing}_fsi"
+    with open(os.path.join(folder, name + ".toml")) as fh:
+        text = fh.read()
+    mach, periods = toml_number(text, "flow", "mach"), toml_number(text, "time", "periods")
+    h = fsi_periods.read(os.path.join(folder, name + "_history.csv"))
+    f = float(fsi_periods.read(os.path.join(folder, name + "_summary.csv"))["frequency_hz"][0])
+    phase = periods - math.floor(periods)
+    table = fsi_periods.period_table(h, f, phase)
+    if not table:
+        return None
+    last = dict(zip(fsi_periods.COLUMNS, table[-1]))
+    row = dict(wing=wing, kG=kg, mach=mach, window_end_t_over_T=last["end_t_over_T"], steps=last["steps"],
+               mean_C_T=last["mean_C_T"], mean_C_P=last["mean_C_P"], efficiency=last["mean_C_T"] / last["mean_C_P"],
+               tip_amplitude_ratio=last["tip_amplitude_ratio"], tip_phase_lag_deg=last["tip_phase_lag_deg"],
+               wet_frequency_hz=last["wet_frequency_hz"], wet_damping_ratio=last["wet_damping_ratio"],
+               mean_subiterations=last["mean_subiterations"],
+               unconverged_coupling_steps=int((h["coupling_converged"] == 0).sum()),
+               unconverged_fluid_steps=int((h["fluid_converged"] == 0).sum()),
+               dCT_pct=float("nan"), dtip_pct=float("nan"), dlag_deg=float("nan"))
+    if len(table) > 1:
+        prev = dict(zip(fsi_periods.COLUMNS, table[-2]))
+        row["dCT_pct"] = 100.0 * (last["mean_C_T"] / prev["mean_C_T"] - 1.0)
+        row["dtip_pct"] = 100.0 * (last["tip_amplitude_ratio"] / prev["tip_amplitude_ratio"] - 1.0)
+        row["dlag_deg"] = (last["tip_phase_lag_deg"] - prev["tip_phase_lag_deg"] + 180.0) % 360.0 - 180.0
+    return row
+
+
+def unwrap_lags(rows):
+    """Unwrap the tip lag along increasing kG (rows of one wing, sorted by kG)."""
+    prev = None
+    for r in rows:
+        lag = r["tip_phase_lag_deg"]
+        if prev is not None:
+            lag += 360.0 * round((prev - lag) / 360.0)
+        r["tip_phase_lag_deg"] = prev = lag
+
+
+def collect(outdir):
+    rows = []
+    for wing in WINGS:
+        base = os.path.join(outdir, wing)
+        if not os.path.isdir(base):
+            continue
+        wing_rows = []
+        for name in os.listdir(base):
+            m = re.fullmatch(r"kG([0-9]+(?:\.[0-9]+)?)", name)
+            folder = os.path.join(base, name)
+            if not m or not os.path.isfile(os.path.join(folder, f"{wing}_fsi_history.csv")):
+                continue
+            row = run_row(wing, float(m.group(1)), folder)
+            if row:
+                wing_rows.append(row)
+        wing_rows.sort(key=lambda r: r["kG"])
+        unwrap_lags(wing_rows)
+        rows += wing_rows
+    return rows
+
+
+def at(rows, wing, kg):
+    for r in rows:
+        if r["wing"] == wing and abs(r["kG"] - kg) < 1e-9:
+            return r
+    return None
+
+
+def trends(rows):
+    """(observation, criterion, figures, verdict) for the seed's trends the table decides."""
+    out = []
+
+    def verdict(ok):
+        return "undecided" if ok is None else ("reproduced" if ok else "not reproduced")
+
+    def series(wing, key, lo=-1.0, hi=1e9):
+        s = [(r["kG"], r[key]) for r in rows if r["wing"] == wing and lo <= r["kG"] <= hi]
+        return s
+
+    def fmt(s, digits=3):
+        return ", ".join(f"{k:g}: {v:.{digits}g}" for k, v in s)
+
+    f, hf = at(rows, "flexible", 1.82), at(rows, "highly_flexible", 1.82)
+    ok = None if not (f and hf) else f["mean_C_T"] > hf["mean_C_T"]
+    out.append(("1. kG 1.82: flexible wing thrust > highly flexible", "mean C_T(flexible) > mean C_T(highly flexible)",
+                f"{f['mean_C_T']:.4f} vs {hf['mean_C_T']:.4f}" if ok is not None else "", verdict(ok)))
+    pairs = [(r["kG"], r["tip_phase_lag_deg"], at(rows, "highly_flexible", r["kG"])) for r in rows
+             if r["wing"] == "flexible"]
+    pairs = [(k, a, b["tip_phase_lag_deg"]) for k, a, b in pairs if b]
+    ok = None if not pairs else all(b > a for _, a, b in pairs)
+    out.append(("3. the tip lags more on the highly flexible wing", "lag(highly flexible) > lag(flexible) at every kG",
+                ", ".join(f"{k:g}: {a:.1f} vs {b:.1f} deg" for k, a, b in pairs), verdict(ok)))
+    s = series("highly_flexible", "tip_amplitude_ratio", lo=1.5)
+    ok = None if len(s) < 2 else all(b[1] < a[1] for a, b in zip(s, s[1:]))
+    out.append(("4a. highly flexible: tip amplitude falls for kG > 1.5", "tip/root decreasing over the kG >= 1.5 points",
+                fmt(s), verdict(ok)))
+    s = series("highly_flexible", "tip_phase_lag_deg")
+    above = [v for k, v in s if k > 3.8]
+    ok = None if not above else all(v > 180.0 for v in above) and all(v <= 180.0 for k, v in s if k < 3.8)
+    out.append(("4b. highly flexible: tip lag > 180 deg for kG > 3.8", "lag > 180 deg above kG 3.8, <= 180 below",
+                fmt(s, 4), verdict(ok)))
+    s = series("flexible", "tip_amplitude_ratio", lo=2.8)
+    ok = None if len(s) < 2 else all(b[1] < a[1] for a, b in zip(s, s[1:]))
+    out.append(("5a. flexible: tip amplitude falls for kG > 2.8", "tip/root decreasing over the kG >= 2.8 points",
+                fmt(s), verdict(ok)))
+    s = series("flexible", "tip_phase_lag_deg")
+    slopes = [(a[0], b[0], (b[1] - a[1]) / (b[0] - a[0])) for a, b in zip(s, s[1:])]
+    near = [d for lo, hi, d in slopes if lo >= 1.82 - 1e-9 and hi <= 2.8 + 1e-9]
+    ok = None if not near or len(slopes) < 2 else max(near) == max(d for _, _, d in slopes)
+    out.append(("5b. flexible: the lag rises sharply near kG 2.3",
+                "the steepest d(lag)/d(kG) between neighbouring kG is on an interval inside kG 1.82-2.8",
+                ", ".join(f"{lo:g}-{hi:g}: {d:.0f} deg" for lo, hi, d in slopes), verdict(ok)))
+    cp = [(r["kG"], r["mean_C_P"], at(rows, "highly_flexible", r["kG"])) for r in rows if r["wing"] == "flexible"]
+    cp = [(k, a, b["mean_C_P"]) for k, a, b in cp if b]
+    ok = None if not cp else all(a > b for _, a, b in cp)
+    out.append(("6. the flexible wing needs more power", "mean C_P(flexible) > mean C_P(highly flexible) at every kG",
+                ", ".join(f"{k:g}: {a:.3g} vs {b:.3g}" for k, a, b in cp), verdict(ok)))
+    return out
+
+
+def plot(rows, rigid, png):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(2, 2, figsize=(10, 7.5))
+    panels = [("mean_C_T", "mean C_T"), ("mean_C_P", "mean C_P"), ("tip_amplitude_ratio", "tip / root amplitude"),
+              ("tip_phase_lag_deg", "tip lag behind root (deg)")]
+    for a, (key, label) in zip(ax.flat, panels):
+        for wing, mark in zip(WINGS, ("o-", "s-")):
+            s = [(r["kG"], r[key]) for r in rows if r["wing"] == wing]
+            if s:
+                a.plot(*zip(*s), mark, label=wing.replace("_", " "))
+        if rigid and key in ("mean_C_T", "mean_C_P"):
+            a.plot(rigid["kG"], rigid[key], "k^--", label="rigid")
+        if key == "tip_phase_lag_deg":
+            a.axhline(180.0, color="grey", lw=0.8)
+        a.set_xlabel("kG")
+        a.set_ylabel(label)
+        a.grid(True, lw=0.3)
+        a.legend(fontsize=8)
+    fig.suptitle("Heathcote wings in plunge, coupled, coarse grid (last window of each run)")
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+
+
+def read_rigid(path):
+    if not path:
+        return None
+    with open(path, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    key = {"mean_C_T": ("mean_C_T", "CT"), "mean_C_P": ("mean_C_P", "CP")}
+    out = {"kG": [float(r["kG"]) for r in rows]}
+    for k, names in key.items():
+        name = next((n for n in names if n in rows[0]), None)
+        if name is None:
+            raise SystemExit(f"{path}: no column {' or '.join(names)}")
+        out[k] = [float(r[name]) for r in rows]
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("outdir")
+    ap.add_argument("--csv", help="table CSV (default OUTDIR/fsi_sweep.csv)")
+    ap.add_argument("--png", help="plot (default OUTDIR/fsi_sweep.png)")
+    ap.add_argument("--rigid", help="the rigid wing's sweep table (rigid_sweep.py) to plot beside")
+    ap.add_argument("--trends", action="store_true", help="print the seed's trends the table decides")
+    a = ap.parse_args()
+    if not os.path.isdir(a.outdir):
+        raise SystemExit(f"{a.outdir}: no such folder")
+    rows = collect(a.outdir)
+    if not rows:
+        raise SystemExit(f"{a.outdir}: no <wing>/kG<kG>/<wing>_fsi_history.csv with a complete period")
+    with open(a.csv or os.path.join(a.outdir, "fsi_sweep.csv"), "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=COLUMNS)
+        w.writeheader()
+        w.writerows(rows)
+    print(" ".join(f"{c[:14]:>14s}" for c in COLUMNS))
+    for r in rows:
+        print(" ".join(f"{r[c]:>14s}" if isinstance(r[c], str) else f"{r[c]:14.5g}" for c in COLUMNS))
+    if a.trends:
+        for what, criterion, figures, v in trends(rows):
+            print(f"{what}\n    criterion: {criterion}\n    figures:   {figures}\n    -> {v}")
+    plot(rows, read_rigid(a.rigid), a.png or os.path.join(a.outdir, "fsi_sweep.png"))
+
+
+if __name__ == "__main__":
+    main()

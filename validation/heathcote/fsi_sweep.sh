@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# The coupled Heathcote wings over the kG list (issue 12: the sweep table of both wings, kG 0-4.8, and the
+# seed's trends on it, heathcote observations 4-7).
+#
+# Usage: bash validation/heathcote/fsi_sweep.sh OUTDIR WING [kG ...]
+#   WING: flexible | highly_flexible (cases/heathcote/<WING>_fsi.toml)
+#   default kG list: the rigid sweep's, 0.4 1.0 1.82 2.3 2.8 3.8 4.8
+#
+# For each kG this writes OUTDIR/<WING>/kG<kG>/<WING>_fsi.toml from the shipped case with
+#   [motion] kG   = kG                                (f = kG U / (pi c))
+#   [flow]   mach = min(0.05, 0.091 / kG)             (kG M held at the kG 1.82, M 0.05 value, as in
+#                                                      rigid_sweep.sh: the low-Mach mapping's compressibility
+#                                                      error is O((kG M)^2), ~1 % in the lift amplitude at
+#                                                      every kG; plunge_section.md)
+#   [time]   periods = 2.75 (PERIODS overrides)       (from rest; the windows t/T 0.75-1.75 and 1.75-2.75
+#                                                      give the last period and its change from the one
+#                                                      before: fsi_sweep.py reports both, so the reader sees
+#                                                      how periodic each point is)
+#   [output] checkpoint_every = 8
+# and every other key as shipped (40 steps per period, the coupling and inner criteria, the grid level). It
+# runs `fsi run` on it (one process, OMP_NUM_THREADS as set by the caller). A kG whose folder holds a
+# finished history is skipped, an interrupted one continues from its checkpoint (--restart; remove a stale
+# OUTDIR/.../.lock of a killed run first). Then
+#   /usr/bin/python3 validation/heathcote/fsi_sweep.py OUTDIR
+# writes the sweep table (CSV) and plot of the wings it finds.
+set -euo pipefail
+root="$(cd "$(dirname "$0")/../.." && pwd)"
+usage="usage: fsi_sweep.sh OUTDIR flexible|highly_flexible [kG ...]"
+out="${1:?$usage}"
+wing="${2:?$usage}"
+shift 2
+case "$wing" in
+  flexible | highly_flexible) ;;
+  *) echo "fsi_sweep.sh: WING must be flexible or highly_flexible, got '$wing'" >&2; exit 2 ;;
+esac
+kgs=("$@")
+[ ${#kgs[@]} -gt 0 ] || kgs=(0.4 1.0 1.82 2.3 2.8 3.8 4.8)
+periods="${PERIODS:-2.75}"
+awk -v p="$periods" 'BEGIN { exit !(p + 0 >= 1.0 && p + 0 <= 100.0) }' ||
+  { echo "fsi_sweep.sh: PERIODS must be a number in [1, 100], got '$periods'" >&2; exit 2; }
+fsi="${FSI:-$root/build/release/bin/fsi}"
+[ -x "$fsi" ] || { echo "fsi_sweep.sh: no fsi at $fsi (build first: bash scripts/build.sh)" >&2; exit 2; }
+case_file="$root/cases/heathcote/${wing}_fsi.toml"
+mkdir -p "$out/$wing"
+# Run a private copy of the binary: a rebuild during the sweep (hours) must not change or break the runs
+# still to start.
+bin="$(mktemp "$out/$wing/.fsi.XXXXXX")"
+trap 'rm -f "$bin"' EXIT
+cp "$fsi" "$bin"
+chmod u+x "$bin"
+for kg in "${kgs[@]}"; do
+  read -r mach steps < <(awk -v k="$kg" -v p="$periods" 'BEGIN {
+      if (!(k > 0 && k <= 20)) exit 1;
+      m = 0.091 / k; if (m > 0.05) m = 0.05;
+      printf "%.4f %d\n", m, int(p * 40 + 0.5) }') ||
+    { echo "fsi_sweep.sh: kG must be a number in (0, 20], got '$kg'" >&2; exit 2; }
+  dir="$out/$wing/kG$kg"
+  name="${wing}_fsi"
+  mkdir -p "$dir"
+  # Section-aware edit: [response] also has a `periods` key.
+  awk -v kg="$kg" -v mach="$mach" -v periods="$periods" -v wing="$wing" '
+    /^\[/ { section = $0 }
+    section == "[motion]" && /^kG = / { print "kG = " kg; next }
+    section == "[flow]" && /^mach = / { print "mach = " mach; next }
+    section == "[time]" && /^periods = / { print "periods = " periods; next }
+    section == "[case]" && /^description = / {
+      print "description = \"Heathcote " wing " wing, kG = " kg ", M " mach " (fsi_sweep.sh)\""; next }
+    { print }
+    section == "[output]" && /^\[output\]/ { print "checkpoint_every = 8" }
+  ' "$case_file" > "$dir/$name.toml"
+  history="$dir/${name}_history.csv"
+  if [ -f "$history" ] && [ "$(($(wc -l < "$history") - 1))" -ge "$steps" ]; then
+    echo "$wing kG $kg: done already ($dir)"
+    continue
+  fi
+  restart=()
+  [ -f "$dir/$name.checkpoint" ] && restart=(--restart)
+  echo "$wing kG $kg: M = $mach, $periods periods ($steps steps) -> $dir"
+  "$bin" run "$dir/$name.toml" -o "$dir" "${restart[@]}" >> "$dir/log.txt" 2>&1 ||
+    echo "$wing kG $kg: fsi failed, see $dir/log.txt" >&2
+done
