@@ -16,6 +16,8 @@ fsi_add_benchmark(bench_shell_dynamics SOURCES bench_shell_dynamics.cpp LIBS fsi
 fsi_add_benchmark(bench_fluid SOURCES bench_fluid.cpp LIBS fsi_fluid)
 # fluid floor: dual time stepping on a deforming grid (step, grid-motion refresh)
 fsi_add_benchmark(bench_dual_time SOURCES bench_dual_time.cpp LIBS fsi_fluid)
+# fluid floor: GMRES's orthogonalisation per Arnoldi step, against Eigen's Householder GMRES
+fsi_add_benchmark(bench_gmres SOURCES bench_gmres.cpp LIBS fsi_fluid)
 # coupling floor: RBF grid deformation vs volume nodes and centres
 fsi_add_benchmark(bench_mesh_deformation SOURCES bench_mesh_deformation.cpp LIBS fsi_coupling)
 
@@ -30,7 +32,10 @@ foreach(_line IN LISTS _quick)
   string(REGEX MATCH "^([a-z_0-9]+) +(.+)$" _m "${_line}")
   set(_prog ${CMAKE_MATCH_1})
   add_test(NAME ${_prog}_runs COMMAND ${_prog} --benchmark_min_time=0 "--benchmark_filter=${CMAKE_MATCH_2}")
-  set_tests_properties(${_prog}_runs PROPERTIES LABELS "regression" TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=2")
+  # Google Benchmark exits 0 when the filter matches nothing: fail on its message instead,
+  # so that a renamed benchmark cannot leave its smoke test passing with nothing run.
+  set_tests_properties(${_prog}_runs PROPERTIES LABELS "regression" TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=2"
+                       FAIL_REGULAR_EXPRESSION "Failed to match any benchmarks")
   list(APPEND _covered ${_prog})
 endforeach()
 get_property(_all DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)

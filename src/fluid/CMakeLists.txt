@@ -26,6 +26,7 @@ add_library(fsi_fluid STATIC
   explicit_rk.cpp
   steady_solver.cpp
   grid_motion.cpp
+  gmres.cpp
   newton_krylov.cpp
   dual_time.cpp
   dual_time_newton.cpp

@@ -166,8 +166,11 @@ int DualTimeSolver::newton_krylov_update(double time_coefficient, double ur_floo
     unpack_real_cells(grid_, unscale(y), dq_);
   }
   // its measure: ‖W(b − J x)‖ (right) or ‖P⁻¹(b − J x)‖ (left), relative to the start
-  log::debug("{} step {}: GMRES {} products, its residual measure reduced to {:.3e}{}", options_.label,
-             step_ + 1, kr.iterations, kr.relative_error, kr.converged ? "" : " (at the product cap)");
+  log::debug(
+      "{} step {}: GMRES {} products ({} with a second Gram-Schmidt pass), its residual measure reduced to "
+      "{:.3e}{}",
+      options_.label, step_ + 1, kr.iterations, kr.second_passes, kr.relative_error,
+      kr.converged ? "" : " (at the product cap)");
   // unfrozen, the residual evaluations above left the residual's U_r at perturbed states:
   // restore it (frozen, it is still the U_r of q_)
   bcs_.apply(grid_, q_);

@@ -2,91 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <unsupported/Eigen/IterativeSolvers>
-
 #include <cmath>
 #include <limits>
 
 #include "core/error.hpp"
 
 namespace fsi::fluid {
-namespace {
-
-// The two objects Eigen's GMRES (unsupported/Eigen/IterativeSolvers, Householder
-// variant of Walker 1988) needs: the operator (rows(), operator*) and the
-// preconditioner (solve()). Both forward to the caller's actions.
-struct Operator {
-  Eigen::Index n;
-  const LinearAction* apply;
-  Eigen::Index rows() const { return n; }
-  KrylovVector operator*(const KrylovVector& x) const {
-    KrylovVector y(n);
-    (*apply)(x, y);
-    return y;
-  }
-};
-
-struct Preconditioner {
-  Eigen::Index n;
-  const LinearAction* action;
-  KrylovVector solve(const KrylovVector& x) const {
-    KrylovVector y(n);
-    (*action)(x, y);
-    return y;
-  }
-};
-
-}  // namespace
-
-void validate(const KrylovOptions& o) {
-  auto bad = [](const std::string& what) { throw InputError("krylov: " + what); };
-  if (o.restart < 1) bad(fmt::format("restart = {}: must be >= 1", o.restart));
-  if (o.max_iterations < 1) bad(fmt::format("max_iterations = {}: must be >= 1", o.max_iterations));
-  if (!(o.tolerance > 0.0 && o.tolerance < 1.0))
-    bad(fmt::format("tolerance = {}: must be in (0, 1)", o.tolerance));
-}
-
-KrylovReport solve_gmres(Eigen::Index n, const LinearAction& apply, const LinearAction& precondition,
-                         const KrylovVector& b, KrylovVector& x, const KrylovOptions& options) {
-  validate(options);
-  if (b.size() != n || x.size() != n)
-    throw InputError(
-        fmt::format("krylov: vector sizes {} and {} differ from the operator's {}", b.size(), x.size(), n));
-  Eigen::Index iterations = options.max_iterations;
-  double error = options.tolerance;
-  if (options.right_preconditioned) {
-    // A P⁻¹ z = b − A x₀ with the identity as Eigen's (left) preconditioner, x = x₀ + P⁻¹ z.
-    KrylovVector r0 = b, ax(n), pz(n);
-    if (x.squaredNorm() > 0.0) {
-      apply(x, ax);
-      r0 -= ax;
-    }
-    const LinearAction right = [&](const KrylovVector& z, KrylovVector& y) {
-      if (!(z.squaredNorm() > 0.0)) {  // Eigen's first residual b − (A P⁻¹) 0: no actions needed
-        y.setZero(n);
-        return;
-      }
-      precondition(z, pz);
-      apply(pz, y);
-    };
-    const LinearAction identity = [](const KrylovVector& z, KrylovVector& y) { y = z; };
-    const Operator op{n, &right};
-    const Preconditioner pc{n, &identity};
-    KrylovVector z = KrylovVector::Zero(n);
-    Eigen::internal::gmres(op, r0, z, pc, iterations, static_cast<Eigen::Index>(options.restart), error);
-    precondition(z, pz);
-    x += pz;
-  } else {
-    const Operator op{n, &apply};
-    const Preconditioner pc{n, &precondition};
-    Eigen::internal::gmres(op, b, x, pc, iterations, static_cast<Eigen::Index>(options.restart), error);
-  }
-  KrylovReport rep;
-  rep.iterations = static_cast<int>(iterations);
-  rep.relative_error = error;
-  rep.converged = std::isfinite(error) && error <= options.tolerance && x.allFinite();
-  return rep;
-}
 
 double difference_step(const KrylovVector& x, const KrylovVector& v) {
   const double vn = v.norm();

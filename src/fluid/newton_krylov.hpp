@@ -10,8 +10,8 @@
 // (measured ×0.97 per iteration on the M 0.05 vortex of test_dual_time_order).
 // GMRES with the ADI sweep as preconditioner removes those few slow modes in a handful
 // of Krylov vectors. The ADI sweep stays the seed's operator; GMRES only combines its
-// outputs (Saad & Schultz 1986, SIAM J. Sci. Stat. Comput. 7:856-869; Eigen's GMRES,
-// left-preconditioned, restarted).
+// outputs (Saad & Schultz 1986, SIAM J. Sci. Stat. Comput. 7:856-869; fluid/gmres.hpp,
+// restarted, left or right preconditioned).
 //
 // The Jacobian acts by a forward difference of the residual function,
 //   J v ≈ (F(x + εv) − F(x))/ε,  ε = √ε_mach (1 + ‖x‖∞)/‖v‖₂ · scale
@@ -21,48 +21,10 @@
 #include <Eigen/Core>
 #include <Eigen/QR>
 
-#include <functional>
-
 #include "fluid/flow_field.hpp"
+#include "fluid/gmres.hpp"
 
 namespace fsi::fluid {
-
-using KrylovVector = Eigen::VectorXd;
-/// y = A x (the operator) or y = P⁻¹ x (the preconditioner).
-using LinearAction = std::function<void(const KrylovVector& x, KrylovVector& y)>;
-
-struct KrylovOptions {
-  int restart = 30;         ///< Krylov vectors per GMRES cycle (≥ 1)
-  int max_iterations = 30;  ///< matrix-vector products in all (≥ 1)
-  /// Stop when ‖P⁻¹(b − A x)‖ ≤ tolerance ‖P⁻¹ b‖ (in (0, 1)).
-  double tolerance = 1e-2;
-  /// Add the uniform-mode coarse correction (UniformModeCorrection) to the
-  /// preconditioner: 5 more residual evaluations per Newton step.
-  bool coarse_correction = false;
-  /// Right preconditioning: GMRES solves A P⁻¹ z = b − A x₀, x = x₀ + P⁻¹ z, and so
-  /// minimises (and the tolerance measures) the residual ‖b − A x‖ of the system itself;
-  /// left (false) minimises the preconditioned ‖P⁻¹(b − A x)‖, which can be small while
-  /// b − A x is not where P⁻¹ is far from A⁻¹ (Saad 2003, Iterative Methods for Sparse
-  /// Linear Systems, §9.3.4). One more P⁻¹ action per solve.
-  bool right_preconditioned = false;
-};
-
-/// Throws InputError naming the field and the allowed range.
-void validate(const KrylovOptions& options);
-
-struct KrylovReport {
-  int iterations = 0;         ///< products with A used
-  double relative_error = 0;  ///< reached ‖P⁻¹ r‖/‖P⁻¹ b‖
-  bool converged = false;
-};
-
-/// x ← approximate solution of A x = b from the initial x (GMRES, preconditioner P⁻¹ on
-/// the side options.right_preconditioned chooses). A and P⁻¹ only through their actions;
-/// both must not throw (report failure by filling y with non-finite values, which ends
-/// the solve as not converged). KrylovReport::relative_error is ‖P⁻¹(b − Ax)‖/‖P⁻¹b‖
-/// (left) or ‖b − Ax‖/‖b − Ax₀‖ (right).
-KrylovReport solve_gmres(Eigen::Index n, const LinearAction& apply, const LinearAction& precondition,
-                         const KrylovVector& b, KrylovVector& x, const KrylovOptions& options);
 
 /// Forward-difference step ε for J v at x (Knoll & Keyes 2004): √ε_mach (1 + ‖x‖∞)/‖v‖₂;
 /// 0 for v = 0.

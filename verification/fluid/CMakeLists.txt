@@ -71,6 +71,7 @@ fsi_add_test(test_surface_pressure SOURCES test_surface_pressure.cpp
 fsi_add_test(test_grid_motion SOURCES test_grid_motion.cpp
              LABELS verification TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_theodorsen SOURCES test_theodorsen.cpp LABELS unit TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_gmres SOURCES test_gmres.cpp LABELS unit TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_newton_krylov SOURCES test_newton_krylov.cpp LABELS unit TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_dual_time SOURCES test_dual_time.cpp
              LABELS verification TIMEOUT 120 LIBS fsi_fluid)

@@ -1,16 +1,13 @@
-// Matrix-free GMRES and the Newton-Krylov helpers (newton_krylov.hpp) against answers
-// they did not produce: a nonsymmetric convection-diffusion matrix solved by a sparse
-// LU (Eigen's SparseLU), GMRES's exact termination in n steps without preconditioning,
-// a one-step solve with the exact inverse as preconditioner, the forward-difference
-// Jacobian's first-order error, pack/unpack round trips, and the uniform-mode coarse
-// correction on an operator with a weak mean mode built in closed form.
+// The Newton-Krylov helpers (newton_krylov.hpp) against answers they did not produce:
+// the forward-difference Jacobian's first-order error, pack/unpack round trips, and the
+// uniform-mode coarse correction on an operator with a weak mean mode built in closed
+// form. GMRES itself: test_gmres.cpp.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
 
 #include <Eigen/LU>
 #include <Eigen/QR>
-#include <Eigen/SparseLU>
 
 #include <cmath>
 #include <string>
@@ -21,127 +18,6 @@
 #include "support/report.hpp"
 
 using namespace fsi::fluid;
-
-namespace {
-
-// 1D upwind convection + central diffusion on n nodes: nonsymmetric, diagonally dominant.
-Eigen::SparseMatrix<double> convection_diffusion(int n, double peclet) {
-  std::vector<Eigen::Triplet<double>> t;
-  for (int i = 0; i < n; ++i) {
-    t.emplace_back(i, i, 2.0 + peclet);
-    if (i > 0) t.emplace_back(i, i - 1, -1.0 - peclet);
-    if (i + 1 < n) t.emplace_back(i, i + 1, -1.0);
-  }
-  Eigen::SparseMatrix<double> a(n, n);
-  a.setFromTriplets(t.begin(), t.end());
-  return a;
-}
-
-}  // namespace
-
-// Both sides, from x₀ = 0 and from x₀ ≠ 0 (right: A P⁻¹ z = b − A x₀, x = x₀ + P⁻¹ z).
-TEST(NewtonKrylov, GmresMatchesSparseLuOnANonsymmetricSystem) {
-  const int n = 200;
-  const auto a = convection_diffusion(n, 3.0);
-  KrylovVector b(n);
-  for (int i = 0; i < n; ++i) b[i] = std::sin(0.1 * i) + 1.0;
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(a);
-  const KrylovVector exact = lu.solve(b);
-  // Jacobi preconditioner: diag(A)⁻¹.
-  const KrylovVector inv_diag = a.diagonal().cwiseInverse();
-  for (const bool right : {false, true})
-    for (const double start : {0.0, 0.5}) {
-      const std::string name =
-          fmt::format("gmres vs SparseLU (n = 200, Pe = 3, {}, x0 = {})", right ? "right" : "left", start);
-      KrylovVector x = KrylovVector::Constant(n, start);
-      const KrylovVector r_start = b - a * x;
-      KrylovOptions o;
-      o.restart = 200;  // full GMRES: terminates in at most n = 200 steps
-      o.max_iterations = 200;
-      o.tolerance = 1e-12;
-      o.right_preconditioned = right;
-      const KrylovReport rep = solve_gmres(
-          n, [&](const KrylovVector& v, KrylovVector& y) { y = a * v; },
-          [&](const KrylovVector& v, KrylovVector& y) { y = inv_diag.cwiseProduct(v); }, b, x, o);
-      EXPECT_TRUE(rep.converged) << name << ": " << rep.iterations << " products, error "
-                                 << rep.relative_error;
-      // ‖x − x*‖/‖x*‖ ≤ κ(P⁻¹A) · tolerance; κ of this matrix is O(10²) (Péclet 3, n = 200).
-      EXPECT_TRUE(
-          fsi::testing::report_at_most(name, "relative error", (x - exact).norm() / exact.norm(), 1e-9));
-      fsi::testing::report(name, "matrix-vector products", rep.iterations, 0.0, true);
-      if (right) {
-        // The reported error is the system's own residual, measured here independently:
-        // GMRES's recurrence for it differs from the true residual by the rounding of the
-        // final x = x₀ + P⁻¹z and of A x, ~κ(A) ε √n ≈ 3e-13 (at n products the recurrence
-        // reports exactly 0 while the true residual is ~1e-13).
-        const double true_error = (b - a * x).norm() / r_start.norm();
-        EXPECT_LE(true_error, 2e-12) << name;
-        EXPECT_NEAR(rep.relative_error, true_error, 5e-13) << name;
-      }
-    }
-}
-
-TEST(NewtonKrylov, ExactPreconditionerSolvesInOneProduct) {
-  const int n = 50;
-  const auto a = convection_diffusion(n, 1.0);
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(a);
-  KrylovVector b = KrylovVector::LinSpaced(n, 1.0, 2.0), x = KrylovVector::Zero(n);
-  KrylovOptions o;
-  o.tolerance = 1e-10;
-  const KrylovReport rep = solve_gmres(
-      n, [&](const KrylovVector& v, KrylovVector& y) { y = a * v; },
-      [&](const KrylovVector& v, KrylovVector& y) { y = lu.solve(v); }, b, x, o);
-  // P⁻¹A = I: the first Krylov vector spans the solution.
-  EXPECT_EQ(rep.iterations, 1);
-  EXPECT_LT((a * x - b).norm() / b.norm(), 1e-12);  // LU rounding, κ ~ 10
-}
-
-// Left preconditioning measures ‖P⁻¹(b − Ax)‖: with a P⁻¹ that shrinks half of the rows
-// by 1e-6, the solve stops while those rows' residual is still large. Right
-// preconditioning measures b − Ax itself and meets the tolerance in the system's norm.
-TEST(NewtonKrylov, RightPreconditioningBoundsTheSystemResidualWhereLeftDoesNot) {
-  const int n = 100;
-  const auto a = convection_diffusion(n, 1.0);
-  const KrylovVector b = KrylovVector::Ones(n);
-  KrylovVector d = a.diagonal().cwiseInverse();
-  for (int i = n / 2; i < n; ++i) d[i] *= 1e-6;
-  const auto apply = [&](const KrylovVector& v, KrylovVector& y) { y = a * v; };
-  const auto precondition = [&](const KrylovVector& v, KrylovVector& y) { y = d.cwiseProduct(v); };
-  KrylovOptions o;
-  o.restart = o.max_iterations = 100;
-  o.tolerance = 1e-3;
-  KrylovVector x_left = KrylovVector::Zero(n), x_right = KrylovVector::Zero(n);
-  const KrylovReport left = solve_gmres(n, apply, precondition, b, x_left, o);
-  o.right_preconditioned = true;
-  const KrylovReport right = solve_gmres(n, apply, precondition, b, x_right, o);
-  ASSERT_TRUE(left.converged && right.converged);
-  const double left_residual = (b - a * x_left).norm() / b.norm();
-  const double right_residual = (b - a * x_right).norm() / b.norm();
-  fsi::testing::report("badly scaled Jacobi, left", "system residual at tolerance 1e-3", left_residual, 0.0,
-                       true);
-  EXPECT_TRUE(fsi::testing::report_at_most("badly scaled Jacobi, right", "system residual (tolerance 1e-3)",
-                                           right_residual, 1e-3 * (1.0 + 1e-9)));
-  // The left solve stopped with its half-shrunk rows unresolved (measured 5.0: the
-  // scaled rows' residual hardly enters ‖P⁻¹ r‖).
-  EXPECT_GT(left_residual, 0.1);
-}
-
-TEST(NewtonKrylov, UnpreconditionedGmresTerminatesInAtMostNSteps) {
-  // Dense random 8×8 (shifted to be nonsingular): GMRES's residual is zero after at
-  // most n = 8 steps in exact arithmetic; in floating point ≤ 1e-10 (κ ~ 10).
-  const int n = 8;
-  Eigen::MatrixXd a = Eigen::MatrixXd::Random(n, n) + 4.0 * Eigen::MatrixXd::Identity(n, n);
-  const KrylovVector b = KrylovVector::Random(n);
-  KrylovVector x = KrylovVector::Zero(n);
-  KrylovOptions o;
-  o.restart = n;
-  o.max_iterations = n;
-  o.tolerance = 1e-14;
-  solve_gmres(
-      n, [&](const KrylovVector& v, KrylovVector& y) { y = a * v; },
-      [](const KrylovVector& v, KrylovVector& y) { y = v; }, b, x, o);
-  EXPECT_LT((a * x - b).norm() / b.norm(), 1e-10);
-}
 
 TEST(NewtonKrylov, ForwardDifferenceJacobianIsFirstOrderAccurate) {
   // F(x) = (x0² x1, sin x1 + x2³, exp(x0) x2); J v by forward differences with the
@@ -188,18 +64,6 @@ TEST(NewtonKrylov, PackUnpackRoundTripsRealCellsAndLeavesGhosts) {
   // a ghost slot keeps its value
   EXPECT_EQ(cell_q(g.block(0), blk.layout().index(-1, 0, 0))[0], -7.0);
   EXPECT_THROW(unpack_real_cells(grid, KrylovVector::Zero(3), g), fsi::InputError);
-}
-
-TEST(NewtonKrylov, BadOptionsAreInputErrors) {
-  KrylovOptions o;
-  o.restart = 0;
-  EXPECT_THROW(validate(o), fsi::InputError);
-  o = {};
-  o.max_iterations = 0;
-  EXPECT_THROW(validate(o), fsi::InputError);
-  o = {};
-  o.tolerance = 1.0;
-  EXPECT_THROW(validate(o), fsi::InputError);
 }
 
 // An operator with a weak uniform mode: J = S on the complement of Z (S symmetric with

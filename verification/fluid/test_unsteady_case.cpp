@@ -221,10 +221,13 @@ TEST(UnsteadyCase, BadInputIsNamedAndWritesNothing) {
 }
 
 // The Newton-Krylov line search (inner.line_search): on the wing section at M 0.05 with
-// 40 GMRES vectors (a near-exact Newton step) the full updates overshoot in the first
-// steps and step 2's ADI factorisation meets a singular pivot (measured: diverged at
-// inner iteration 9); halving the updates that raise the residual merit (at most 3 per
-// Newton step) carries the same three steps through, each converged.
+// 40 GMRES vectors (a near-exact Newton step) and pseudo-time CFL 20 the full updates
+// overshoot from the start and the ADI factorisation meets a singular pivot (measured:
+// diverged at inner iteration 15 of step 1); halving the updates that raise the residual
+// merit (at most 3 per Newton step; 15 halved in step 1) carries the same three steps
+// through, each converged. (At CFL 5 and 10 both converge; at CFL 30 both fail: the
+// halving is a globalisation aid, not a cure. With Eigen's Householder GMRES, replaced
+// by gmres.hpp, CFL 5 had diverged without it.)
 TEST(UnsteadyCase, LineSearchCarriesFortyVectorNewtonKrylovOnTheWingSection) {
   const auto section = [](int line_search) {
     return fmt::format(R"(
@@ -246,8 +249,8 @@ steps = 3
 solver = "newton_krylov"
 max_iterations = 20
 relative_tolerance = 1e-3
-cfl = 5.0
-cfl_start = 5.0
+cfl = 20.0
+cfl_start = 20.0
 krylov_vectors = 40
 line_search = {}
 [motion]
