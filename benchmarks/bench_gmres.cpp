@@ -19,11 +19,14 @@ namespace {
 
 constexpr int kSteps = 20;
 
-KrylovVector diagonal(Eigen::Index n) { return KrylovVector::LinSpaced(n, 1.0, 100.0); }
+KrylovVector diagonal(Eigen::Index n) {
+  return KrylovVector::LinSpaced(n, 1.0, 100.0);
+}
 
 void set_counters(benchmark::State& state, Eigen::Index n) {
-  state.counters["ns_per_unknown_step"] = benchmark::Counter(
-      static_cast<double>(n) * kSteps, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_unknown_step"] =
+      benchmark::Counter(static_cast<double>(n) * kSteps,
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["threads"] = static_cast<double>(state.range(1));
 }
 

@@ -25,7 +25,9 @@ struct Rows {
   Eigen::Index begin, size;
 };
 
-Eigen::Index chunks_of(Eigen::Index n) { return (n + kChunk - 1) / kChunk; }
+Eigen::Index chunks_of(Eigen::Index n) {
+  return (n + kChunk - 1) / kChunk;
+}
 
 // f(rows, chunk) on every chunk, chunks shared out statically over the threads; nothing in
 // f may throw (Eigen block arithmetic only).
@@ -51,7 +53,8 @@ void validate(const KrylovOptions& o) {
 
 double parallel_norm(const KrylovVector& w) {
   Eigen::VectorXd partial(chunks_of(w.size()));
-  for_chunks(w.size(), [&](Rows r, Eigen::Index c) { partial[c] = w.segment(r.begin, r.size).squaredNorm(); });
+  for_chunks(w.size(),
+             [&](Rows r, Eigen::Index c) { partial[c] = w.segment(r.begin, r.size).squaredNorm(); });
   double s = 0.0;
   for (Eigen::Index c = 0; c < partial.size(); ++c) s += partial[c];  // chunk order
   return std::sqrt(s);
@@ -64,7 +67,9 @@ KrylovBasis::KrylovBasis(Eigen::Index n, int capacity) : v_(n, capacity) {
 
 void KrylovBasis::set(int j, const KrylovVector& w, double norm) {
   const double s = 1.0 / norm;
-  for_chunks(size(), [&](Rows r, Eigen::Index) { v_.col(j).segment(r.begin, r.size) = s * w.segment(r.begin, r.size); });
+  for_chunks(size(), [&](Rows r, Eigen::Index) {
+    v_.col(j).segment(r.begin, r.size) = s * w.segment(r.begin, r.size);
+  });
 }
 
 void KrylovBasis::project(int k, const KrylovVector& w, Eigen::VectorXd& h) const {

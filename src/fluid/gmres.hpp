@@ -52,9 +52,9 @@ struct KrylovReport {
   /// Arnoldi steps (products with A inside the Krylov space); the residual of a non-zero
   /// start and of every restart is one product more each, not counted here.
   int iterations = 0;
-  double relative_error = 0;    ///< reached measure, relative (see solve_gmres)
-  bool converged = false;       ///< measure ≤ tolerance with a finite x
-  int second_passes = 0;        ///< Arnoldi steps that needed the second Gram-Schmidt pass
+  double relative_error = 0;  ///< reached measure, relative (see solve_gmres)
+  bool converged = false;     ///< measure ≤ tolerance with a finite x
+  int second_passes = 0;      ///< Arnoldi steps that needed the second Gram-Schmidt pass
 };
 
 /// x ← approximate solution of A x = b from the initial x, preconditioner P⁻¹ on the side

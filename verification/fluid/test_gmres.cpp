@@ -185,7 +185,8 @@ TEST(Gmres, LeftMeasureEqualsTheDirectPreconditionedResidualAcrossRestarts) {
     EXPECT_EQ(rep.iterations, cap);
     const double direct = inv_diag.cwiseProduct(b - a * x).norm() / inv_diag.cwiseProduct(b).norm();
     EXPECT_NEAR(rep.relative_error, direct, 1e-13 + 1e-9 * direct) << cap << " products";
-    fsi::testing::report(fmt::format("GMRES(7), {} products", cap), "left measure", rep.relative_error, 0.0, true);
+    fsi::testing::report(fmt::format("GMRES(7), {} products", cap), "left measure", rep.relative_error, 0.0,
+                         true);
   }
 }
 
@@ -227,8 +228,8 @@ TEST(Gmres, SecondGramSchmidtPassRestoresOrthogonalityOfANearlyDependentVector) 
   const Eigen::Index n = 5000;
   const int k = 12;
   std::srand(3);
-  const Eigen::MatrixXd q = Eigen::MatrixXd::Random(n, k).householderQr().householderQ() *
-                            Eigen::MatrixXd::Identity(n, k);
+  const Eigen::MatrixXd q =
+      Eigen::MatrixXd::Random(n, k).householderQr().householderQ() * Eigen::MatrixXd::Identity(n, k);
   KrylovBasis basis(n, k + 1);
   for (int j = 0; j < k; ++j) basis.set(j, q.col(j), 1.0);
   const KrylovVector u = KrylovVector::Random(n).normalized();
@@ -241,8 +242,9 @@ TEST(Gmres, SecondGramSchmidtPassRestoresOrthogonalityOfANearlyDependentVector) 
     const double norm = basis.orthogonalize(k, w, h, passes);
     EXPECT_EQ(passes, eps < 1.0 ? 2 : 1) << eps;
     const double leak = (q.transpose() * w).norm() / norm;
-    EXPECT_TRUE(fsi::testing::report_at_most(fmt::format("Gram-Schmidt, remainder {:g}", eps), "|V^T w| / |w|",
-                                             leak, 1e-14));  // the last pass's rounding, ~√k ε ‖w_in‖/‖w‖ ≲ 1e-15
+    EXPECT_TRUE(fsi::testing::report_at_most(fmt::format("Gram-Schmidt, remainder {:g}", eps),
+                                             "|V^T w| / |w|", leak,
+                                             1e-14));  // the last pass's rounding, ~√k ε ‖w_in‖/‖w‖ ≲ 1e-15
     // ‖w‖ and h against the exact split of w; absolute rounding ~√k ε ‖c‖ ≈ 1e-15
     const KrylovVector exact_rest = eps * u - q * (q.transpose() * (eps * u));
     EXPECT_NEAR(norm, exact_rest.norm(), 1e-14 * c.norm()) << eps;
