@@ -196,18 +196,15 @@ def plot(rows, rigid, png):
 
 
 def read_rigid(path):
+    """kG, mean C_T, mean C_P of the rigid wing's sweep table (rigid_sweep.py columns kG, CT, CP)."""
     if not path:
         return None
     with open(path, newline="") as fh:
         rows = list(csv.DictReader(fh))
-    key = {"mean_C_T": ("mean_C_T", "CT"), "mean_C_P": ("mean_C_P", "CP")}
-    out = {"kG": [float(r["kG"]) for r in rows]}
-    for k, names in key.items():
-        name = next((n for n in names if n in rows[0]), None)
-        if name is None:
-            raise SystemExit(f"{path}: no column {' or '.join(names)}")
-        out[k] = [float(r[name]) for r in rows]
-    return out
+    try:
+        return {k: [float(r[c]) for r in rows] for k, c in (("kG", "kG"), ("mean_C_T", "CT"), ("mean_C_P", "CP"))}
+    except KeyError as e:
+        raise SystemExit(f"{path}: no column {e} (expected rigid_sweep.py's kG, CT, CP)")
 
 
 def main():
