@@ -14,6 +14,12 @@ fits), the single-mode wet first-bending estimate, mean sub-iterations, the step
 did not converge, and dCT_pct / dtip_pct / dlag_deg, the change from the window before (how periodic the point
 is; empty where the run has one window).
 
+Section loads (where the run folder has <wing>_fsi_span_loads.csv of span_loads.py: the section normal force
+c_n(y/s) at the last period's quarters t/T = 0, 0.25, 0.5, 0.75): reversal_y_over_s is the mean, over the
+quarters where c_n changes sign along the span, of the position of the sign change nearest the root (the seed's
+"reverse region of the pressure", Figs 12-13), reversal_quarters the number of such quarters (0: one sign
+along the whole span at every quarter). All runs' c_n are written to --span-csv and plotted to --span-png.
+
 Tip lag: fsi_periods.py wraps it into (-180, 180]; along a wing's sweep it is unwrapped in increasing kG, each
 value moved by a multiple of 360 deg to lie within 180 deg of the previous kG's, starting from the wrapped
 value at the lowest kG. This assumes the lag changes by less than 180 deg between neighbouring kG of the list.
@@ -33,11 +39,14 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import fsi_periods  # noqa: E402
+import span_loads  # noqa: E402
 
 WINGS = ("flexible", "highly_flexible")
 COLUMNS = ["wing", "kG", "mach", "window_end_t_over_T", "steps", "mean_C_T", "mean_C_P", "efficiency",
            "tip_amplitude_ratio", "tip_phase_lag_deg", "wet_frequency_hz", "wet_damping_ratio", "mean_subiterations",
-           "unconverged_coupling_steps", "unconverged_fluid_steps", "dCT_pct", "dtip_pct", "dlag_deg"]
+           "unconverged_coupling_steps", "unconverged_fluid_steps", "dCT_pct", "dtip_pct", "dlag_deg",
+           "reversal_y_over_s", "reversal_quarters"]
+SPAN_COLUMNS = ["wing", "kG", "t_over_T", "y_over_s", "c_n"]
 
 
 def toml_number(text, section, key):
@@ -69,7 +78,14 @@ def run_row(wing, kg, folder):
                mean_subiterations=last["mean_subiterations"],
                unconverged_coupling_steps=int((h["coupling_converged"] == 0).sum()),
                unconverged_fluid_steps=int((h["fluid_converged"] == 0).sum()),
-               dCT_pct=float("nan"), dtip_pct=float("nan"), dlag_deg=float("nan"))
+               dCT_pct=float("nan"), dtip_pct=float("nan"), dlag_deg=float("nan"),
+               reversal_y_over_s=float("nan"), reversal_quarters=float("nan"), span=[])
+    span_file = os.path.join(folder, name + "_span_loads.csv")
+    if os.path.isfile(span_file):
+        row["span"] = span_loads.read_csv(span_file)
+        first = [rev[0] for rev in (span_loads.reversals(loads) for _, loads in row["span"]) if rev]
+        row["reversal_quarters"] = len(first)
+        row["reversal_y_over_s"] = sum(first) / len(first) if first else float("nan")
     if len(table) > 1:
         prev = dict(zip(fsi_periods.COLUMNS, table[-2]))
         row["dCT_pct"] = 100.0 * (last["mean_C_T"] / prev["mean_C_T"] - 1.0)
@@ -140,15 +156,42 @@ def trends(rows):
     ok = None if not pairs else all(b > a for _, a, b in pairs)
     out.append(("3. the tip lags more on the highly flexible wing", "lag(highly flexible) > lag(flexible) at every kG",
                 ", ".join(f"{k:g}: {a:.1f} vs {b:.1f} deg" for k, a, b in pairs), verdict(ok)))
+    # "Falls for kG > 1.5 and levels off near 1.2": below the lowest kG >= 1.5 point at every higher kG, and
+    # level at the end (the last two points within 10 %: a flat tail, where a strictly falling sequence would
+    # fail on the run-to-run scatter of a levelled curve); the level is printed beside the seed's 1.2.
     s = series("highly_flexible", "tip_amplitude_ratio", lo=1.5)
-    ok = None if len(s) < 2 else all(b[1] < a[1] for a, b in zip(s, s[1:]))
-    out.append(("4a. highly flexible: tip amplitude falls for kG > 1.5", "tip/root decreasing over the kG >= 1.5 points",
-                fmt(s), verdict(ok)))
+    ok = None if len(s) < 3 else all(v < s[0][1] for _, v in s[1:]) and abs(s[-1][1] / s[-2][1] - 1.0) < 0.1
+    out.append(("4a. highly flexible: tip amplitude falls for kG > 1.5 and levels off near 1.2",
+                "tip/root below the lowest kG >= 1.5 point's at every higher kG; the last two within 10 % (level "
+                "vs the seed's ~1.2 printed)", fmt(s) + (f"; level {s[-1][1]:.2f} vs ~1.2" if s else ""), verdict(ok)))
     s = series("highly_flexible", "tip_phase_lag_deg")
     above = [v for k, v in s if k > 3.8]
     ok = None if not above else all(v > 180.0 for v in above) and all(v <= 180.0 for k, v in s if k < 3.8)
     out.append(("4b. highly flexible: tip lag > 180 deg for kG > 3.8", "lag > 180 deg above kG 3.8, <= 180 below",
                 fmt(s, 4), verdict(ok)))
+    # Cho et al. section 5: "a degradation ... in the highly flexible wing when kG is less than 1.82", "the
+    # increasing rate of the thrust becomes enlarged when kG is larger than 1.82": the slope falls into 1.82
+    # and every slope above 1.82 exceeds the one into it, rising with kG.
+    s = series("highly_flexible", "mean_C_T")
+    slopes = [(a[0], b[0], (b[1] - a[1]) / (b[0] - a[0])) for a, b in zip(s, s[1:])]
+    i = [n for n, (_, hi, _) in enumerate(slopes) if abs(hi - 1.82) < 1e-9]
+    above = [d for lo, _, d in slopes if lo >= 1.82 - 1e-9]
+    ok = None
+    if i and i[0] >= 1 and above:
+        into = slopes[i[0]][2]
+        ok = into < slopes[i[0] - 1][2] and all(d > into for d in above) and \
+            all(b > a for a, b in zip(above, above[1:]))
+    out.append(("4c. highly flexible: C_T growth slows up to kG 1.82 and speeds up beyond",
+                "dC_T/dkG into 1.82 below the interval's before it; every slope above 1.82 above it and rising "
+                "with kG", ", ".join(f"{lo:g}-{hi:g}: {d:.3f}" for lo, hi, d in slopes), verdict(ok)))
+    s = series("flexible", "mean_C_T")
+    slopes = [(a[0], b[0], (b[1] - a[1]) / (b[0] - a[0])) for a, b in zip(s, s[1:])]
+    into = [d for _, hi, d in slopes if abs(hi - 2.3) < 1e-9]
+    beyond = [d for lo, _, d in slopes if lo >= 2.3 - 1e-9]
+    ok = None if not (into and beyond) else all(d < into[0] for d in beyond)
+    out.append(("5c. flexible: C_T growth slows for kG > 2.3",
+                "dC_T/dkG on every interval above kG 2.3 below that of the interval ending at 2.3",
+                ", ".join(f"{lo:g}-{hi:g}: {d:.3f}" for lo, hi, d in slopes), verdict(ok)))
     s = series("flexible", "tip_amplitude_ratio", lo=2.8)
     ok = None if len(s) < 2 else all(b[1] < a[1] for a, b in zip(s, s[1:]))
     out.append(("5a. flexible: tip amplitude falls for kG > 2.8", "tip/root decreasing over the kG >= 2.8 points",
@@ -160,12 +203,33 @@ def trends(rows):
     out.append(("5b. flexible: the lag rises sharply near kG 2.3",
                 "the steepest d(lag)/d(kG) between neighbouring kG is on an interval inside kG 1.82-2.8",
                 ", ".join(f"{lo:g}-{hi:g}: {d:.0f} deg" for lo, hi, d in slopes), verdict(ok)))
+    f, hf = (x if x and x["span"] else None for x in (f, hf))
+    ok = None if not (f and hf) else f["reversal_quarters"] == 0 and hf["reversal_quarters"] > 0
+    out.append(("2. kG 1.82: flexible wing's loads uniform along the span, highly flexible's reversing",
+                "c_n(y/s) of one sign at every quarter on the flexible wing; a sign change at >= 1 quarter on the "
+                "highly flexible wing",
+                f"quarters with a reversal: {f['reversal_quarters']} vs {hf['reversal_quarters']} (at y/s "
+                f"{hf['reversal_y_over_s']:.2f})" if ok is not None else "", verdict(ok)))
+    f38, hf18 = at(rows, "flexible", 3.8), at(rows, "highly_flexible", 1.82)
+    hfs = [r for r in rows if r["wing"] == "highly_flexible" and r["kG"] >= 3.8 - 1e-9 and r["span"]]
+    hfmax = max(hfs, key=lambda r: r["kG"]) if hfs else None
+    pts = [x for x in (f38, hf18, hfmax) if x and x["span"]]
+    ok = None
+    if len(pts) == 3:
+        near = [0.35 <= x["reversal_y_over_s"] <= 0.65 for x in (f38, hf18)]  # nan compares False
+        ok = all(near) and 0.6 <= hfmax["reversal_y_over_s"] <= 0.8 and \
+            hfmax["reversal_y_over_s"] > hf18["reversal_y_over_s"]
+    out.append(("7. pressure reversal near 50 % span (flexible kG 3.8, highly flexible from 1.82), ~70 % at higher kG",
+                "reversal_y_over_s in [0.35, 0.65] for flexible kG 3.8 and highly flexible kG 1.82 (0.15 s: 1.5 "
+                "station spacings of fsi_sweep.sh); in [0.6, 0.8] and outboard of kG 1.82's for the highly "
+                "flexible wing's highest kG >= 3.8",
+                ", ".join(f"{x['wing']} {x['kG']:g}: {x['reversal_y_over_s']:.3f}" for x in pts), verdict(ok)))
     cp = [(r["kG"], r["mean_C_P"], at(rows, "highly_flexible", r["kG"])) for r in rows if r["wing"] == "flexible"]
     cp = [(k, a, b["mean_C_P"]) for k, a, b in cp if b]
     ok = None if not cp else all(a > b for _, a, b in cp)
     out.append(("6. the flexible wing needs more power", "mean C_P(flexible) > mean C_P(highly flexible) at every kG",
                 ", ".join(f"{k:g}: {a:.3g} vs {b:.3g}" for k, a, b in cp), verdict(ok)))
-    return out
+    return sorted(out, key=lambda x: x[0])  # in the seed's numbering: "1.", "2.", ..., "4a.", ...
 
 
 def plot(rows, rigid, png):
@@ -195,6 +259,38 @@ def plot(rows, rigid, png):
     fig.savefig(png, dpi=110)
 
 
+def plot_span(rows, png):
+    """c_n(y/s) at the last period's quarters: one row of panels per wing, one line per kG."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    quarters = sorted({t for r in rows for t, _ in r["span"]})
+    if not quarters:
+        return
+    fig, ax = plt.subplots(len(WINGS), len(quarters), figsize=(3.2 * len(quarters), 3.0 * len(WINGS)),
+                           sharex=True, squeeze=False)
+    for i, wing in enumerate(WINGS):
+        for j, t in enumerate(quarters):
+            a = ax[i][j]
+            for r in (r for r in rows if r["wing"] == wing):
+                for tt, loads in r["span"]:
+                    if abs(tt - t) < 1e-9:
+                        a.plot(*zip(*loads), "o-", ms=3, label=f"kG {r['kG']:g}")
+            a.axhline(0.0, color="grey", lw=0.8)
+            a.set_title(f"{wing.replace('_', ' ')}, t/T = {t:g}", fontsize=9)
+            a.grid(True, lw=0.3)
+            if i == len(WINGS) - 1:
+                a.set_xlabel("y/s")
+            if j == 0:
+                a.set_ylabel("section normal force c_n")
+            if a.lines:
+                a.legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
+
+
 def read_rigid(path):
     """kG, mean C_T, mean C_P of the rigid wing's sweep table (rigid_sweep.py columns kG, CT, CP)."""
     if not path:
@@ -212,6 +308,8 @@ def main():
     ap.add_argument("outdir")
     ap.add_argument("--csv", help="table CSV (default OUTDIR/fsi_sweep.csv)")
     ap.add_argument("--png", help="plot (default OUTDIR/fsi_sweep.png)")
+    ap.add_argument("--span-csv", help="section loads of all runs (default OUTDIR/fsi_sweep_span.csv)")
+    ap.add_argument("--span-png", help="their plot (default OUTDIR/fsi_sweep_span.png)")
     ap.add_argument("--rigid", help="the rigid wing's sweep table (rigid_sweep.py) to plot beside")
     ap.add_argument("--trends", action="store_true", help="print the seed's trends the table decides")
     a = ap.parse_args()
@@ -221,9 +319,15 @@ def main():
     if not rows:
         raise SystemExit(f"{a.outdir}: no <wing>/kG<kG>/<wing>_fsi_history.csv with a complete period")
     with open(a.csv or os.path.join(a.outdir, "fsi_sweep.csv"), "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=COLUMNS)
+        w = csv.DictWriter(fh, fieldnames=COLUMNS, extrasaction="ignore")
         w.writeheader()
         w.writerows(rows)
+    with open(a.span_csv or os.path.join(a.outdir, "fsi_sweep_span.csv"), "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(SPAN_COLUMNS)
+        for r in rows:
+            for t, loads in r["span"]:
+                w.writerows([r["wing"], r["kG"], t, y, c] for y, c in loads)
     print(" ".join(f"{c[:14]:>14s}" for c in COLUMNS))
     for r in rows:
         print(" ".join(f"{r[c]:>14s}" if isinstance(r[c], str) else f"{r[c]:14.5g}" for c in COLUMNS))
@@ -231,6 +335,7 @@ def main():
         for what, criterion, figures, v in trends(rows):
             print(f"{what}\n    criterion: {criterion}\n    figures:   {figures}\n    -> {v}")
     plot(rows, read_rigid(a.rigid), a.png or os.path.join(a.outdir, "fsi_sweep.png"))
+    plot_span(rows, a.span_png or os.path.join(a.outdir, "fsi_sweep_span.png"))
 
 
 if __name__ == "__main__":

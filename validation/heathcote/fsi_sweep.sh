@@ -17,10 +17,16 @@
 #                                                      before: fsi_sweep.py reports both, so the reader sees
 #                                                      how periodic each point is)
 #   [output] checkpoint_every = 8
+#            cp_stations = [0.05, 0.15, ..., 0.95]    (ten span stations, about one per span row of the coarse
+#                                                      wing's faces: the spanwise load distribution and the
+#                                                      pressure-reversal line of the seed's Figs 12-13,
+#                                                      fsi_sweep.py --trends)
 # and every other key as shipped (40 steps per period, the coupling and inner criteria, the grid level). It
-# runs `fsi run` on it (one process, OMP_NUM_THREADS as set by the caller). A kG whose folder holds a
-# finished history is skipped, an interrupted one continues from its checkpoint (--restart; remove a stale
-# OUTDIR/.../.lock of a killed run first). Then
+# runs `fsi run` on it (one process, OMP_NUM_THREADS as set by the caller) and span_loads.py on its folder
+# (the section loads of the last period's quarters, <WING>_fsi_span_loads.csv). A kG whose folder holds a
+# finished history is skipped (its case file left as it ran), an interrupted one continues from its checkpoint
+# (--restart; remove a stale OUTDIR/.../.lock of a killed run first; a larger PERIODS continues a finished
+# run: the checkpoint does not fix the step count). Then
 #   /usr/bin/python3 validation/heathcote/fsi_sweep.py OUTDIR
 # writes the sweep table (CSV) and plot of the wings it finds.
 set -euo pipefail
@@ -56,6 +62,11 @@ for kg in "${kgs[@]}"; do
     { echo "fsi_sweep.sh: kG must be a number in (0, 20], got '$kg'" >&2; exit 2; }
   dir="$out/$wing/kG$kg"
   name="${wing}_fsi"
+  history="$dir/${name}_history.csv"
+  if [ -f "$history" ] && [ "$(($(wc -l < "$history") - 1))" -ge "$steps" ]; then
+    echo "$wing kG $kg: done already ($dir)"
+    continue
+  fi
   mkdir -p "$dir"
   # Section-aware edit: [response] also has a `periods` key.
   awk -v kg="$kg" -v mach="$mach" -v periods="$periods" -v wing="$wing" '
@@ -66,16 +77,17 @@ for kg in "${kgs[@]}"; do
     section == "[case]" && /^description = / {
       print "description = \"Heathcote " wing " wing, kG = " kg ", M " mach " (fsi_sweep.sh)\""; next }
     { print }
-    section == "[output]" && /^\[output\]/ { print "checkpoint_every = 8" }
+    section == "[output]" && /^\[output\]/ {
+      print "checkpoint_every = 8"
+      print "cp_stations = [0.05, 0.15, 0.25, 0.35, 0.45, 0.55, 0.65, 0.75, 0.85, 0.95]" }
   ' "$case_file" > "$dir/$name.toml"
-  history="$dir/${name}_history.csv"
-  if [ -f "$history" ] && [ "$(($(wc -l < "$history") - 1))" -ge "$steps" ]; then
-    echo "$wing kG $kg: done already ($dir)"
-    continue
-  fi
   restart=()
   [ -f "$dir/$name.checkpoint" ] && restart=(--restart)
   echo "$wing kG $kg: M = $mach, $periods periods ($steps steps) -> $dir"
-  "$bin" run "$dir/$name.toml" -o "$dir" "${restart[@]}" >> "$dir/log.txt" 2>&1 ||
+  if ! "$bin" run "$dir/$name.toml" -o "$dir" "${restart[@]}" >> "$dir/log.txt" 2>&1; then
     echo "$wing kG $kg: fsi failed, see $dir/log.txt" >&2
+    continue
+  fi
+  /usr/bin/python3 "$root/validation/heathcote/span_loads.py" "$dir" >> "$dir/log.txt" 2>&1 ||
+    echo "$wing kG $kg: span_loads.py failed, see $dir/log.txt" >&2
 done

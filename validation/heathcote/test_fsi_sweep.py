@@ -22,9 +22,30 @@ here = os.path.dirname(os.path.abspath(__file__))
 # wing -> kG -> (tip/root A, lag deg, mean C_T c0, mean C_P p0)
 RUNS = {
     "flexible": {1.0: (1.2, 10.0, 0.05, 0.30), 1.82: (1.7, 28.0, 0.27, 1.47), 2.3: (1.6, 90.0, 0.40, 3.0),
-                 4.8: (1.1, 150.0, 1.50, 16.0)},
-    "highly_flexible": {1.0: (1.8, 40.0, 0.04, 0.25), 1.82: (2.3, 92.0, 0.22, 1.44), 4.8: (1.2, 200.0, 1.20, 12.0)},
+                 3.8: (1.3, 130.0, 0.45, 8.0), 4.8: (1.1, 150.0, 1.50, 16.0)},
+    "highly_flexible": {0.4: (1.1, 5.0, 0.01, 0.05), 1.0: (1.8, 40.0, 0.04, 0.25), 1.82: (2.3, 92.0, 0.22, 1.44),
+                        3.8: (1.25, 170.0, 0.60, 5.0), 4.8: (1.2, 200.0, 1.20, 12.0)},
 }
+# Section loads (span_loads.py's file) of some runs: wing -> kG -> {t/T: [(y/s, c_n)]}. Reversal positions
+# (first sign change from the root, linear interpolation): flexible 1.82 none; flexible 3.8 0.5 at t/T 0 and
+# 0.5 (mean 0.5); highly flexible 1.82 0.45 and 0.55 (mean 0.5); highly flexible 4.8 0.7 at all four quarters,
+# with a second change at 0.9 at t/T 0.25 that must not count.
+Y = [0.1, 0.3, 0.5, 0.7, 0.85, 0.95]
+
+
+def lin(y0, sign=1.0):
+    return [(y, sign * (y - y0)) for y in Y]
+
+
+SPAN = {
+    "flexible": {1.82: {0.0: lin(-1.0), 0.25: lin(-1.0), 0.5: lin(-1.0, -1), 0.75: lin(-1.0, -1)},
+                 3.8: {0.0: lin(0.5), 0.25: lin(-1.0), 0.5: lin(0.5, -1), 0.75: lin(-1.0, -1)}},
+    "highly_flexible": {1.82: {0.0: lin(0.45), 0.25: lin(-1.0), 0.5: lin(0.55, -1), 0.75: lin(2.0)},
+                        4.8: {0.0: lin(0.7), 0.25: [(y, (y - 0.7) * (0.9 - y)) for y in Y], 0.5: lin(0.7, -1),
+                              0.75: lin(0.7)}},
+}
+REVERSAL = {("flexible", 1.82): (float("nan"), 0), ("flexible", 3.8): (0.5, 2), ("highly_flexible", 1.82): (0.5, 2),
+            ("highly_flexible", 4.8): (0.7, 4)}
 CASE = """[case]
 type = "fsi_plunge"
 [flow]
@@ -58,6 +79,11 @@ def write_run(folder, wing, kg, spec):
             out.writerow([k, repr(t), repr(0.0175 * math.cos(w * t)),
                           repr(a * 0.0175 * math.cos(w * t - math.radians(lag))), repr(ct),
                           repr(p0 + 0.2 * math.cos(2 * w * t)), "0.9", 4 + k % 2, 0 if bad else 1, 1])
+    if kg in SPAN.get(wing, {}):
+        with open(name + "_span_loads.csv", "w") as fh:
+            fh.write("t_over_T,y_over_s,c_n\n")
+            for t, loads in SPAN[wing][kg].items():
+                fh.writelines(f"{t!r},{y!r},{c!r}\n" for y, c in loads)
 
 
 def main():
@@ -74,7 +100,8 @@ def main():
         os.makedirs(os.path.join(root, "flexible", "kG9.9"))  # a run that has not written its history yet
         table = os.path.join(root, "table.csv")
         r = subprocess.run([sys.executable, os.path.join(here, "fsi_sweep.py"), root, "--csv", table, "--png",
-                            os.path.join(root, "t.png"), "--trends"], capture_output=True, text=True)
+                            os.path.join(root, "t.png"), "--span-csv", os.path.join(root, "span.csv"),
+                            "--span-png", os.path.join(root, "span.png"), "--trends"], capture_output=True, text=True)
         if r.returncode != 0:
             sys.exit(f"fsi_sweep.py failed:\n{r.stdout}\n{r.stderr}")
         with open(table, newline="") as fh:
@@ -100,15 +127,36 @@ def main():
             expect(f"{tag} sub-iterations", float(row["mean_subiterations"]), 4.5)
             bad = 1 if (row["wing"], float(row["kG"])) == ("flexible", 1.0) else 0
             expect(f"{tag} unconverged coupling steps", float(row["unconverged_coupling_steps"]), bad)
+            rev, quarters = REVERSAL.get((row["wing"], float(row["kG"])), (float("nan"), float("nan")))
+            if math.isnan(rev) != math.isnan(float(row["reversal_y_over_s"])):
+                errors.append(f"{tag} reversal_y_over_s {row['reversal_y_over_s']}, expected {rev}")
+            elif not math.isnan(rev):
+                expect(f"{tag} reversal_y_over_s", float(row["reversal_y_over_s"]), rev)
+            if math.isnan(quarters) != math.isnan(float(row["reversal_quarters"])):
+                errors.append(f"{tag} reversal_quarters {row['reversal_quarters']}, expected {quarters}")
+            elif not math.isnan(quarters):
+                expect(f"{tag} reversal_quarters", float(row["reversal_quarters"]), quarters)
+        with open(os.path.join(root, "span.csv"), newline="") as fh:
+            span_rows = list(csv.DictReader(fh))
+        want_rows = sum(len(loads) for runs in SPAN.values() for q in runs.values() for loads in q.values())
+        if len(span_rows) != want_rows:
+            errors.append(f"{len(span_rows)} rows in the span table, expected {want_rows}")
         # Verdicts these runs must give (each criterion is printed by fsi_sweep.py).
         verdicts = {
             "1. kG 1.82": "reproduced",  # 0.2754 > 0.2244
-            "3. the tip lags more": "reproduced",  # 40 > 10, 92 > 28, 200 > 150 (2.3: no pair)
-            "4a. highly flexible: tip amplitude": "reproduced",  # 2.3 > 1.2 over kG 1.82, 4.8
-            "4b. highly flexible: tip lag > 180": "reproduced",  # 200 at 4.8, 40 and 92 below 3.8
-            "5a. flexible: tip amplitude": "undecided",  # only one point at kG >= 2.8
-            "5b. flexible: the lag rises sharply": "reproduced",  # 129 deg per kG on 1.82-2.3, 24 on 2.3-4.8
+            "2. kG 1.82": "reproduced",  # no reversal on the flexible wing, two quarters on the highly flexible
+            "3. the tip lags more": "reproduced",  # 40 > 10, 92 > 28, 170 > 130, 200 > 150 (2.3: no pair)
+            "4a. highly flexible: tip amplitude": "reproduced",  # 2.3 > 1.25, 1.2; 1.2 / 1.25 within 10 %
+            "4b. highly flexible: tip lag > 180": "reproduced",  # 200 at 4.8, 5, 40 and 92 below 3.8
+            # C_T 0.0102, 0.0408, 0.2244, 0.612, 1.224: slopes 0.051, 0.224, 0.194, 0.612: into 1.82 rises
+            "4c. highly flexible: C_T growth": "not reproduced",
+            "5a. flexible: tip amplitude": "reproduced",  # 1.3 > 1.1 over kG 3.8, 4.8
+            # lags 10, 28, 90, 130, 150: 22, 129, 27, 20 deg per kG
+            "5b. flexible: the lag rises sharply": "reproduced",
+            # C_T 0.051, 0.2754, 0.408, 0.459, 1.53: slopes into 2.3 0.276, beyond 0.034 and 1.071
+            "5c. flexible: C_T growth slows": "not reproduced",
             "6. the flexible wing needs more power": "reproduced",
+            "7. pressure reversal": "reproduced",  # 0.5 (flexible 3.8), 0.5 (1.82), 0.7 (4.8) > 0.5
         }
         lines = r.stdout.splitlines()
         for start, v in verdicts.items():
