@@ -220,9 +220,9 @@ def trends(rows):
         ok = all(near) and 0.6 <= hfmax["reversal_y_over_s"] <= 0.8 and \
             hfmax["reversal_y_over_s"] > hf18["reversal_y_over_s"]
     out.append(("7. pressure reversal near 50 % span (flexible kG 3.8, highly flexible from 1.82), ~70 % at higher kG",
-                "reversal_y_over_s in [0.35, 0.65] for flexible kG 3.8 and highly flexible kG 1.82 (0.15 s: 1.5 "
-                "station spacings of fsi_sweep.sh); in [0.6, 0.8] and outboard of kG 1.82's for the highly "
-                "flexible wing's highest kG >= 3.8",
+                "reversal_y_over_s in [0.35, 0.65] for flexible kG 3.8 and highly flexible kG 1.82 (+-0.15 s: "
+                "half the coarse grid's span-row spacing at mid-span, rows at y/s 0.19, 0.49, 0.68, 0.80); in "
+                "[0.6, 0.8] and outboard of kG 1.82's for the highly flexible wing's highest kG >= 3.8",
                 ", ".join(f"{x['wing']} {x['kG']:g}: {x['reversal_y_over_s']:.3f}" for x in pts), verdict(ok)))
     cp = [(r["kG"], r["mean_C_P"], at(rows, "highly_flexible", r["kG"])) for r in rows if r["wing"] == "flexible"]
     cp = [(k, a, b["mean_C_P"]) for k, a, b in cp if b]

@@ -17,10 +17,11 @@
 #                                                      before: fsi_sweep.py reports both, so the reader sees
 #                                                      how periodic each point is)
 #   [output] checkpoint_every = 8
-#            cp_stations = [0.05, 0.15, ..., 0.95]    (ten span stations, about one per span row of the coarse
-#                                                      wing's faces: the spanwise load distribution and the
-#                                                      pressure-reversal line of the seed's Figs 12-13,
-#                                                      fsi_sweep.py --trends)
+#            cp_stations = [0.05, 0.15, ..., 0.95]    (ten span stations 0.1 s apart; each takes its nearest
+#                                                      row of wall faces, six distinct rows on the coarse
+#                                                      wing, y/s 0.19 0.49 0.68 0.80 0.87 0.94: the spanwise
+#                                                      loads and the pressure-reversal line of the seed's
+#                                                      Figs 12-13, span_loads.py, fsi_sweep.py --trends)
 # and every other key as shipped (40 steps per period, the coupling and inner criteria, the grid level). It
 # runs `fsi run` on it (one process, OMP_NUM_THREADS as set by the caller) and span_loads.py on its folder
 # (the section loads of the last period's quarters, <WING>_fsi_span_loads.csv). A kG whose folder holds a

@@ -8,8 +8,9 @@ RUN_FOLDER is one run of fsi_plunge (e.g. validation/heathcote/fsi_sweep.sh's OU
 <name>.toml (where [output] cp_stations, default 0.25 0.5 0.75 0.9, gives y/s of each station and [time]
 steps_per_period the period) and the chordwise C_p files <name>_cp_<step>.csv (fluid/surface_pressure.hpp:
 one row per wall face of each station with x, z, patch, C_p), written at the quarters t/T = 0, 0.25, 0.5, 0.75
-of the last period. This writes RUN_FOLDER/<name>_span_loads.csv with one row per station and quarter of that
-last period: t_over_T (the phase in the period), y_over_s, c_n, and prints the reversal positions.
+of the last period. This writes RUN_FOLDER/<name>_span_loads.csv with one row per span row of faces and quarter of
+that last period: t_over_T (the phase in the period), y_over_s (of the faces' centres), c_n, and prints the
+reversal positions.
 
 Section normal force (the load the seed's Figs 12-13 show reversing between root and tip):
     c_n(y, t) = (1/c) * integral over the chord of (C_p,lower - C_p,upper) dx,
@@ -21,7 +22,8 @@ mirrored), the midpoint rule on the face centres: exact for C_p linear in x on u
 the face size otherwise.
 
 Reversal: a sign change of c_n between neighbouring stations, placed by linear interpolation of c_n in y/s
-(resolution: the station spacing; the ten stations of fsi_sweep.sh are 0.1 s apart).
+(resolution: the spacing of the span rows the stations pick; on the coarse wing's grid those of fsi_sweep.sh's
+ten stations sit at y/s 0.19, 0.49, 0.68, 0.80, 0.87, 0.94).
 """
 import argparse
 import csv
@@ -44,16 +46,18 @@ def toml_value(text, section, key):
 
 
 def read_faces(path):
-    """({station: y_station}, {station: {patch: [(x, z, C_p), ...]}}) of one C_p file."""
-    y, out = {}, defaultdict(lambda: defaultdict(list))
+    """({station: y_station}, {station: mean face-centre y}, {station: {patch: [(x, z, C_p), ...]}}) of one
+    C_p file."""
+    y, yf, out = {}, defaultdict(list), defaultdict(lambda: defaultdict(list))
     with open(path, newline="") as fh:
         for r in csv.DictReader(fh):
             s = int(float(r["station"]))
             y[s] = float(r["y_station"])
+            yf[s].append(float(r["y"]))
             out[s][int(float(r["patch"]))].append((float(r["x"]), float(r["z"]), float(r["C_p"])))
     if not out:
         raise SystemExit(f"{path}: no rows")
-    return y, out
+    return y, {s: sum(v) / len(v) for s, v in yf.items()}, out
 
 
 def chord_integral(faces):
@@ -77,8 +81,13 @@ def section_normal_force(patches, chord):
 
 
 def section_loads(path, stations, chord):
-    """[(y/s, c_n)] of one C_p file, sorted by y/s; `stations` the case's cp_stations (y/s per station index)."""
-    y, faces = read_faces(path)
+    """[(y/s, c_n)] of one C_p file, sorted by y/s; `stations` the case's cp_stations (y/s per station index).
+
+    y/s is that of the faces' centres (their mean y over the semi-span), not the nominal station: each station
+    takes the row of faces nearest to it (fluid/surface_pressure.hpp), and where the grid's span rows are wider
+    than the station spacing (the coarse wing has two rows over the inner 60 % of the span) several stations
+    take the same row; it is kept once."""
+    y, yf, faces = read_faces(path)
     if sorted(faces) != list(range(len(stations))):
         raise SystemExit(f"{path}: stations {sorted(faces)} but the case lists {len(stations)} cp_stations "
                          "(a file of an earlier case?)")
@@ -88,7 +97,11 @@ def section_loads(path, stations, chord):
     if spans and max(spans) - min(spans) > 1e-9 * max(abs(v) for v in spans):
         raise SystemExit(f"{path}: y_station / cp_stations not one semi-span ({min(spans)} to {max(spans)}): "
                          "a file of an earlier case?")
-    return sorted((stations[s], section_normal_force(p, chord)) for s, p in faces.items())
+    span = spans[0] if spans else 1.0
+    rows = {}
+    for st, p in faces.items():
+        rows.setdefault(round(yf[st] / span, 12), section_normal_force(p, chord))
+    return sorted(rows.items())
 
 
 def reversals(loads):

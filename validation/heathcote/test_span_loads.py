@@ -12,6 +12,8 @@ numbers of the surfaces (the upper surface is told by z, not by number).
 Quadrature order: C_p = exp(x/c) on cosine-clustered faces, 16/32/64 per surface; the midpoint rule on face
 centres is second order, asserted as an observed order in [1.8, 2.2] (the asymptotic range of a smooth
 integrand; measured 2.0).
+Stations that take the same row of faces (a grid coarser along the span than the station list): each row once,
+at its faces' y/s.
 Bad input: a C_p file whose station count or y_station does not match the case's cp_stations stops with a
 message naming the file.
 """
@@ -33,11 +35,13 @@ A, B = 0.4, 0.6
 QUARTERS = {0.0: (0.43, 1.0), 0.25: (-0.5, 1.0), 0.5: (0.62, -1.0), 0.75: (0.5, -1.0)}
 
 
-def write_cp(path, y0, sign, n=20, scale=1.0, stations=STATIONS):
+def write_cp(path, y0, sign, n=20, scale=1.0, stations=STATIONS, rows=None):
+    """rows: y/s of the face row each station takes (default: the station itself)."""
+    rows = rows or stations
     with open(path, "w") as fh:
         fh.write("station,y_station,x,y,z,patch,C_p\n")
-        for i, ys in enumerate(stations):
-            g = scale * sign * (ys - y0)
+        for i, (ys, yr) in enumerate(zip(stations, rows)):
+            g = scale * sign * (yr - y0)
             swap = i == 2
             for upper in (True, False):
                 patch = (0 if upper else 1) ^ (1 if swap else 0)
@@ -45,7 +49,7 @@ def write_cp(path, y0, sign, n=20, scale=1.0, stations=STATIONS):
                     x = (j + 0.5) * C / n
                     cp = (A + B * x / C) * g * (-1.0 if upper else 1.0)
                     z = 0.01 + (0.004 if upper else -0.004)  # plunged section: both surfaces above z = 0
-                    fh.write(f"{i},{ys * S!r},{x!r},{ys * S!r},{z!r},{patch},{cp!r}\n")
+                    fh.write(f"{i},{ys * S!r},{x!r},{yr * S!r},{z!r},{patch},{cp!r}\n")
 
 
 def quadrature_error(n):
@@ -93,6 +97,19 @@ def main():
         orders = [math.log2(a / b) for a, b in zip(errs, errs[1:])]
         if not all(1.8 <= p <= 2.2 for p in orders):
             errors.append(f"midpoint quadrature orders {orders} (errors {errs}), expected 2")
+
+        # Stations on a grid whose face rows are wider than their spacing: stations 0 and 1 take the row at
+        # y/s 0.2, stations 2 and 3 that at 0.6: the loads are at the rows' y/s, each row once.
+        coarse = os.path.join(root, "coarse")
+        os.makedirs(coarse)
+        with open(os.path.join(coarse, "w.toml"), "w") as fh:
+            fh.write(f"[time]\nsteps_per_period = 40\n[output]\ncp_stations = [{', '.join(map(repr, STATIONS))}]\n")
+        write_cp(os.path.join(coarse, "w_cp_000040.csv"), 0.43, 1.0, rows=[0.2, 0.2, 0.6, 0.6, 0.9])
+        _, q = span_loads.last_period(coarse, C)
+        want = [(y, 2.0 * (A + 0.5 * B) * (y - 0.43)) for y in (0.2, 0.6, 0.9)]
+        if len(q) != 1 or len(q[0][1]) != 3 or any(abs(a[0] - b[0]) > 1e-12 or abs(a[1] - b[1]) > 1e-12
+                                                   for a, b in zip(q[0][1], want)):
+            errors.append(f"shared face rows: {q}, expected {want} at t/T 0")
 
         # A C_p file of another station list (four stations) in a case that lists five.
         bad = os.path.join(root, "bad")
