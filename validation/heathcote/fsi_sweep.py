@@ -156,14 +156,17 @@ def trends(rows):
     ok = None if not pairs else all(b > a for _, a, b in pairs)
     out.append(("3. the tip lags more on the highly flexible wing", "lag(highly flexible) > lag(flexible) at every kG",
                 ", ".join(f"{k:g}: {a:.1f} vs {b:.1f} deg" for k, a, b in pairs), verdict(ok)))
-    # "Falls for kG > 1.5 and levels off near 1.2": below the lowest kG >= 1.5 point at every higher kG, and
-    # level at the end (the last two points within 10 %: a flat tail, where a strictly falling sequence would
-    # fail on the run-to-run scatter of a levelled curve); the level is printed beside the seed's 1.2.
     s = series("highly_flexible", "tip_amplitude_ratio", lo=1.5)
-    ok = None if len(s) < 3 else all(v < s[0][1] for _, v in s[1:]) and abs(s[-1][1] / s[-2][1] - 1.0) < 0.1
-    out.append(("4a. highly flexible: tip amplitude falls for kG > 1.5 and levels off near 1.2",
-                "tip/root below the lowest kG >= 1.5 point's at every higher kG; the last two within 10 % (level "
-                "vs the seed's ~1.2 printed)", fmt(s) + (f"; level {s[-1][1]:.2f} vs ~1.2" if s else ""), verdict(ok)))
+    ok = None if len(s) < 2 else all(b[1] < a[1] for a, b in zip(s, s[1:]))
+    out.append(("4a. highly flexible: tip amplitude falls for kG > 1.5", "tip/root decreasing over the kG >= 1.5 points",
+                fmt(s), verdict(ok)))
+    # The second half of the seed's statement, "... and levels off near z_tip/z0 = 1.2": a flat tail (the last
+    # two points within 10 %) at that level (within 20 %: a chosen band, the seed's 1.2 being read off a
+    # figure and this plate's equivalent properties not those of the seed's refs 14 and 19).
+    ok = None if len(s) < 2 else abs(s[-1][1] / s[-2][1] - 1.0) < 0.1 and abs(s[-1][1] / 1.2 - 1.0) < 0.2
+    out.append(("4d. highly flexible: the tip amplitude levels off near 1.2",
+                "the last two kG >= 1.5 points within 10 % of each other, the last within 20 % of 1.2",
+                fmt(s[-2:]) if s else "", verdict(ok)))
     s = series("highly_flexible", "tip_phase_lag_deg")
     above = [v for k, v in s if k > 3.8]
     ok = None if not above else all(v > 180.0 for v in above) and all(v <= 180.0 for k, v in s if k < 3.8)

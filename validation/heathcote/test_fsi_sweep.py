@@ -146,7 +146,8 @@ def main():
             "1. kG 1.82": "reproduced",  # 0.2754 > 0.2244
             "2. kG 1.82": "reproduced",  # no reversal on the flexible wing, two quarters on the highly flexible
             "3. the tip lags more": "reproduced",  # 40 > 10, 92 > 28, 170 > 130, 200 > 150 (2.3: no pair)
-            "4a. highly flexible: tip amplitude": "reproduced",  # 2.3 > 1.25, 1.2; 1.2 / 1.25 within 10 %
+            "4a. highly flexible: tip amplitude": "reproduced",  # 2.3 > 1.25 > 1.2
+            "4d. highly flexible: the tip amplitude levels": "reproduced",  # 1.2 / 1.25 within 10 %, 1.2 at 1.2
             "4b. highly flexible: tip lag > 180": "reproduced",  # 200 at 4.8, 5, 40 and 92 below 3.8
             # C_T 0.0102, 0.0408, 0.2244, 0.612, 1.224: slopes 0.051, 0.224, 0.194, 0.612: into 1.82 rises
             "4c. highly flexible: C_T growth": "not reproduced",
