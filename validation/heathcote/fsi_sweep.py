@@ -180,10 +180,13 @@ def trends(rows):
     i = [n for n, (_, hi, _) in enumerate(slopes) if abs(hi - 1.82) < 1e-9]
     above = [d for lo, _, d in slopes if lo >= 1.82 - 1e-9]
     ok = None
-    if i and i[0] >= 1 and above:
+    if i and above:
         into = slopes[i[0]][2]
-        ok = into < slopes[i[0] - 1][2] and all(d > into for d in above) and \
-            all(b > a for a, b in zip(above, above[1:]))
+        beyond = all(d > into for d in above) and all(b > a for a, b in zip(above, above[1:]))
+        if not beyond:
+            ok = False  # decided by the points above 1.82 alone
+        elif i[0] >= 1:
+            ok = into < slopes[i[0] - 1][2]
     out.append(("4c. highly flexible: C_T growth slows up to kG 1.82 and speeds up beyond",
                 "dC_T/dkG into 1.82 below the interval's before it; every slope above 1.82 above it and rising "
                 "with kG", ", ".join(f"{lo:g}-{hi:g}: {d:.3f}" for lo, hi, d in slopes), verdict(ok)))
