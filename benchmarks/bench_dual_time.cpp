@@ -11,7 +11,9 @@
 // BM_NewtonKrylovStep: the same step with the newton_krylov inner solver, 2 Newton
 // steps of 5 GMRES products each (one product = a residual evaluation and an ADI
 // sweep, so 10 products cost about what 10 ADI iterations do, plus the Newton
-// overhead); ns_per_cell_inner is per GMRES product there.
+// overhead); ns_per_cell_inner is per GMRES product there. BM_NewtonKrylovStepSingleFactors:
+// the same with the preconditioner's factors stored in single precision
+// (inner.preconditioner_single_precision).
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 #include <omp.h>
@@ -48,7 +50,7 @@ struct Problem {
   std::size_t bytes = 0;  ///< heap held after construction
   std::size_t heap0 = 0;  ///< heap in use before construction
 
-  Problem(int n, InnerSolver inner) {
+  Problem(int n, InnerSolver inner, bool single_factors) {
     heap0 = heap_in_use();
     FlowConditions fc;
     fc.mach = 0.1;
@@ -75,6 +77,7 @@ struct Problem {
       o.max_inner = 2;
       o.krylov.restart = o.krylov.max_iterations = kInner / 2;
       o.krylov.tolerance = 1e-300;  // never met: exactly kInner / 2 products per Newton step
+      o.krylov.single_precision_factors = single_factors;
     }
     FlowField q(*grid, fs.primitive);
     solver = std::make_unique<DualTimeSolver>(*grid, *residual, *bcs, q, o);
@@ -89,11 +92,16 @@ struct Problem {
   }
 };
 
-Problem& problem(int n, InnerSolver inner = InnerSolver::adi) {
-  static std::vector<std::pair<std::pair<int, InnerSolver>, std::unique_ptr<Problem>>> cache;
+Problem& problem(int n, InnerSolver inner = InnerSolver::adi, bool single_factors = false) {
+  struct Key {
+    int n;
+    InnerSolver inner;
+    bool single_factors;
+  };
+  static std::vector<std::pair<Key, std::unique_ptr<Problem>>> cache;
   for (auto& [key, p] : cache)
-    if (key.first == n && key.second == inner) return *p;
-  cache.emplace_back(std::make_pair(n, inner), std::make_unique<Problem>(n, inner));
+    if (key.n == n && key.inner == inner && key.single_factors == single_factors) return *p;
+  cache.emplace_back(Key{n, inner, single_factors}, std::make_unique<Problem>(n, inner, single_factors));
   return *cache.back().second;
 }
 
@@ -128,8 +136,8 @@ void BM_DualTimeStep(benchmark::State& state) {
 }
 
 // The same step by Newton-Krylov: 2 Newton steps × 5 GMRES products.
-void BM_NewtonKrylovStep(benchmark::State& state) {
-  Problem& p = problem(static_cast<int>(state.range(0)), InnerSolver::newton_krylov);
+void newton_krylov_step(benchmark::State& state, bool single_factors) {
+  Problem& p = problem(static_cast<int>(state.range(0)), InnerSolver::newton_krylov, single_factors);
   omp_set_num_threads(static_cast<int>(state.range(1)));
   fsi::log::set_level(fsi::log::Level::error);
   for (auto _ : state) {
@@ -138,6 +146,12 @@ void BM_NewtonKrylovStep(benchmark::State& state) {
   }
   counters(state, p, kInner);
   held_after_steps(state, p);
+}
+void BM_NewtonKrylovStep(benchmark::State& state) {
+  newton_krylov_step(state, false);
+}
+void BM_NewtonKrylovStepSingleFactors(benchmark::State& state) {
+  newton_krylov_step(state, true);
 }
 
 // The grid-motion / GCL / metric refresh of one step alone (same step redone).
@@ -162,4 +176,5 @@ void sizes(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_DualTimeStep)->Apply(sizes);
 BENCHMARK(BM_NewtonKrylovStep)->Apply(sizes);
+BENCHMARK(BM_NewtonKrylovStepSingleFactors)->Apply(sizes);
 BENCHMARK(BM_GridMotionRefresh)->Apply(sizes);

@@ -189,8 +189,7 @@ PlungeRunSummary run_one(const CaseFile& c, const PlungeInput& in, const PlungeP
 
   // ---- fluid: wing grid moving with the plunge plus the elastic deformation ----
   const fluid::FreeStream fs = fluid::make_free_stream(in.conditions);
-  fluid::MultiblockGrid grid =
-      fluid::read_grid(c, fluid::fluid_case_bytes_per_cell(!c.boolean("flow.inviscid"), true));
+  fluid::MultiblockGrid grid = fluid::read_grid(c, fluid::fluid_case_bytes_per_cell(c, true));
   fluid::BoundaryConditions bcs(grid, fs, in.spatial.preconditioner);
   fluid::apply_bc_tables(c, grid, fs, bcs, "fluid_bc");
   const double time_unit = in.units.time();

@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -242,54 +243,78 @@ void AdiSolver::sweep(const FlowField& q, const FlowField& r, const std::vector<
 void AdiSolver::factor(const FlowField& q, const std::vector<Field>& dt, double time_coefficient,
                        double ur_floor) {
   const auto& grid = residual_.grid();
-  factors_.resize(static_cast<std::size_t>(grid.block_count()));
-  for (int b = 0; b < grid.block_count(); ++b) {
-    const auto& lay = grid.block(b).layout();
-    build_diagonal(b, q, dt, time_coefficient, ur_floor);
-    for (int d = 0; d < 3; ++d) {
-      auto& rows = factors_[static_cast<std::size_t>(b)][static_cast<std::size_t>(d)];
-      rows.resize(static_cast<std::size_t>(lay.cell_count()));
-      for_each_line(lay, d, [&](LineWork& w, int b1, int b2) {
-        assemble_line(b, d, b1, b2, q, w);
-        factor_block_tridiagonal(w.lower, w.diag, w.upper,
-                                 std::span<FactoredRow>(rows).subspan(line_offset(lay, d, b1, b2),
-                                                                      static_cast<std::size_t>(lay.n(d))));
-      });
+  const auto blocks = static_cast<std::size_t>(grid.block_count());
+  auto factor_into = [&](auto& store) {
+    using Row = typename std::remove_reference_t<decltype(store)>::value_type::value_type::value_type;
+    store.resize(blocks);
+    for (int b = 0; b < grid.block_count(); ++b) {
+      const auto& lay = grid.block(b).layout();
+      build_diagonal(b, q, dt, time_coefficient, ur_floor);
+      for (int d = 0; d < 3; ++d) {
+        auto& rows = store[static_cast<std::size_t>(b)][static_cast<std::size_t>(d)];
+        rows.resize(static_cast<std::size_t>(lay.cell_count()));
+        for_each_line(lay, d, [&](LineWork& w, int b1, int b2) {
+          assemble_line(b, d, b1, b2, q, w);
+          factor_block_tridiagonal(
+              w.lower, w.diag, w.upper,
+              std::span<Row>(rows).subspan(line_offset(lay, d, b1, b2), static_cast<std::size_t>(lay.n(d))));
+        });
+      }
     }
+  };
+  // The other precision's factors are freed; this one's storage is reused (no
+  // reallocation per Newton step).
+  if (precision_ == FactorPrecision::single_precision) {
+    factors_ = {};
+    factor_into(factors_single_);
+  } else {
+    factors_single_ = {};
+    factor_into(factors_);
   }
 }
 
 void AdiSolver::apply_factored(const FlowField& r, FlowField& dq) {
   const auto& grid = residual_.grid();
-  if (factors_.size() != static_cast<std::size_t>(grid.block_count()))
-    throw InputError("AdiSolver::apply_factored: factor() was not called");
-  for (int b = 0; b < grid.block_count(); ++b) {
-    const auto& lay = grid.block(b).layout();
-    Field& xb = x_[static_cast<std::size_t>(b)];
-    xb = r.block(b);  // X = −R (same layout: no reallocation)
-    for (double& v : xb.values()) v = -v;
-    const double* db = d_[static_cast<std::size_t>(b)].data();
-    for (int d = 0; d < 3; ++d) {
-      const auto& rows = factors_[static_cast<std::size_t>(b)][static_cast<std::size_t>(d)];
-      for_each_line(lay, d, [&](LineWork& w, int b1, int b2) {
-        std::array<int, 3> ijk{};
-        ijk[static_cast<std::size_t>((d + 1) % 3)] = b1;
-        ijk[static_cast<std::size_t>((d + 2) % 3)] = b2;
-        const std::ptrdiff_t c0 = lay.index(ijk);
-        gather_line(xb, db, d, c0, lay.stride(d), lay.n(d), w.rhs);
-        solve_factored_block_tridiagonal(std::span<const FactoredRow>(rows).subspan(
-                                             line_offset(lay, d, b1, b2), static_cast<std::size_t>(lay.n(d))),
-                                         w.rhs);
-        scatter_line(w.rhs, c0, lay.stride(d), lay.n(d), xb);
-      });
+  const auto blocks = static_cast<std::size_t>(grid.block_count());
+  auto apply_with = [&](const auto& store) {
+    using Row = typename std::remove_reference_t<decltype(store)>::value_type::value_type::value_type;
+    for (int b = 0; b < grid.block_count(); ++b) {
+      const auto& lay = grid.block(b).layout();
+      Field& xb = x_[static_cast<std::size_t>(b)];
+      xb = r.block(b);  // X = −R (same layout: no reallocation)
+      for (double& v : xb.values()) v = -v;
+      const double* db = d_[static_cast<std::size_t>(b)].data();
+      for (int d = 0; d < 3; ++d) {
+        const auto& rows = store[static_cast<std::size_t>(b)][static_cast<std::size_t>(d)];
+        for_each_line(lay, d, [&](LineWork& w, int b1, int b2) {
+          std::array<int, 3> ijk{};
+          ijk[static_cast<std::size_t>((d + 1) % 3)] = b1;
+          ijk[static_cast<std::size_t>((d + 2) % 3)] = b2;
+          const std::ptrdiff_t c0 = lay.index(ijk);
+          gather_line(xb, db, d, c0, lay.stride(d), lay.n(d), w.rhs);
+          solve_factored_block_tridiagonal(
+              std::span<const Row>(rows).subspan(line_offset(lay, d, b1, b2),
+                                                 static_cast<std::size_t>(lay.n(d))),
+              w.rhs);
+          scatter_line(w.rhs, c0, lay.stride(d), lay.n(d), xb);
+        });
+      }
+      dq.block(b) = xb;
     }
-    dq.block(b) = xb;
-  }
+  };
+  if (factors_.size() == blocks)
+    apply_with(factors_);
+  else if (factors_single_.size() == blocks)
+    apply_with(factors_single_);
+  else
+    throw InputError("AdiSolver::apply_factored: factor() was not called");
 }
 
 void AdiSolver::release_factors() {
   factors_.clear();
   factors_.shrink_to_fit();
+  factors_single_.clear();
+  factors_single_.shrink_to_fit();
 }
 
 }  // namespace fsi::fluid

@@ -42,7 +42,8 @@ class AdiSolver {
   /// every line, fluid/block_tridiagonal.hpp) for many apply_factored() calls: the
   /// Newton-Krylov preconditioner is the same map for every GMRES product of a Newton
   /// step, and rebuilding its flux Jacobians and pivots per product was about half of
-  /// the inner solve's time. Holds 3 × 75 + 25 doubles per cell (≈ 2 kB) while alive.
+  /// the inner solve's time. Holds 3 × 75 + 25 doubles per cell (≈ 2 kB) while alive,
+  /// or 3 × 75 floats + 25 doubles (≈ 1.1 kB) with FactorPrecision::single.
   /// The face Jacobians use the residual's U_r and face speeds as they are now.
   void factor(const FlowField& q, const std::vector<Field>& dt, double time_coefficient, double ur_floor);
   /// ΔQ of that map for the residual r, into dq (all cells overwritten; ghosts hold no meaning).
@@ -50,6 +51,13 @@ class AdiSolver {
   void apply_factored(const FlowField& r, FlowField& dq);
   /// Frees the factors of factor().
   void release_factors();
+
+  /// Storage of factor()'s line factors: double (default) or float (mixed precision:
+  /// computed in double, stored rounded, applied in double; FactoredRowSingle). Takes
+  /// effect at the next factor().
+  enum class FactorPrecision { double_precision, single_precision };
+  void set_factor_precision(FactorPrecision p) { precision_ = p; }
+  FactorPrecision factor_precision() const { return precision_; }
 
  private:
   // Per-thread storage of one grid line.
@@ -80,7 +88,10 @@ class AdiSolver {
   std::vector<Field> x_;                // sweep results (5 per cell)
   std::vector<std::vector<double>> d_;  // D = VΓ/Δτ per cell (25 doubles, column-major)
   // factor(): [block][direction] rows of all lines, line (b1, b2) at (b2 n_t1 + b1) n_d
+  // (factors_single_ instead with FactorPrecision::single; the other one is empty)
   std::vector<std::array<std::vector<FactoredRow>, 3>> factors_;
+  std::vector<std::array<std::vector<FactoredRowSingle>, 3>> factors_single_;
+  FactorPrecision precision_ = FactorPrecision::double_precision;
 };
 
 }  // namespace fsi::fluid

@@ -77,41 +77,68 @@ void solve_block_tridiagonal(std::span<const Block5> lower, std::span<Block5> di
   for (std::size_t i = n - 1; i-- > 0;) rhs[i].noalias() -= upper[i] * rhs[i + 1];
 }
 
+namespace {
+
 // The same recurrences as solve_block_tridiagonal, with the pivot inverted explicitly
 // (eliminate() applied to the identity: the same partial pivoting and singularity
-// test) so that every later right-hand side costs matrix-vector products only.
-void factor_block_tridiagonal(std::span<const Block5> lower, std::span<const Block5> diag,
-                              std::span<const Block5> upper, std::span<FactoredRow> rows) {
+// test) so that every later right-hand side costs matrix-vector products only. The
+// recurrence carries C'_{i-1} in double whatever the storage: rounding to Scalar
+// happens only on store (a float row is the double row rounded).
+template <typename Scalar>
+void factor_rows(std::span<const Block5> lower, std::span<const Block5> diag, std::span<const Block5> upper,
+                 std::span<FactoredRowOf<Scalar>> rows) {
   const std::size_t n = rows.size();
   if (lower.size() != n || diag.size() != n || upper.size() != n)
     throw InputError(
         fmt::format("factor_block_tridiagonal: {} lower, {} diagonal, {} upper blocks for {} rows",
                     lower.size(), diag.size(), upper.size(), n));
   Vec5 unused = Vec5::Zero();
+  Block5 inverse_pivot, reduced_upper = Block5::Zero();
   for (std::size_t i = 0; i < n; ++i) {
-    FactoredRow& row = rows[i];
-    row.lower = lower[i];
+    FactoredRowOf<Scalar>& row = rows[i];
     Block5 pivot = diag[i];
-    if (i > 0) pivot.noalias() -= lower[i] * rows[i - 1].reduced_upper;
-    row.inverse_pivot.setIdentity();
-    eliminate(pivot, &row.inverse_pivot, unused, i);
+    if (i > 0) pivot.noalias() -= lower[i] * reduced_upper;
+    inverse_pivot.setIdentity();
+    eliminate(pivot, &inverse_pivot, unused, i);
     if (i + 1 < n)
-      row.reduced_upper.noalias() = row.inverse_pivot * upper[i];
+      reduced_upper.noalias() = inverse_pivot * upper[i];
     else
-      row.reduced_upper.setZero();
+      reduced_upper.setZero();
+    row.lower = lower[i].template cast<Scalar>();
+    row.inverse_pivot = inverse_pivot.template cast<Scalar>();
+    row.reduced_upper = reduced_upper.template cast<Scalar>();
   }
 }
 
-void solve_factored_block_tridiagonal(std::span<const FactoredRow> rows, std::span<Vec5> rhs) {
+template <typename Scalar>
+void solve_rows(std::span<const FactoredRowOf<Scalar>> rows, std::span<Vec5> rhs) {
   const std::size_t n = rhs.size();
   if (n == 0) return;
   Vec5 t;
   for (std::size_t i = 0; i < n; ++i) {
     t = rhs[i];
-    if (i > 0) t.noalias() -= rows[i].lower * rhs[i - 1];
-    rhs[i].noalias() = rows[i].inverse_pivot * t;
+    if (i > 0) t.noalias() -= rows[i].lower.template cast<double>() * rhs[i - 1];
+    rhs[i].noalias() = rows[i].inverse_pivot.template cast<double>() * t;
   }
-  for (std::size_t i = n - 1; i-- > 0;) rhs[i].noalias() -= rows[i].reduced_upper * rhs[i + 1];
+  for (std::size_t i = n - 1; i-- > 0;)
+    rhs[i].noalias() -= rows[i].reduced_upper.template cast<double>() * rhs[i + 1];
+}
+
+}  // namespace
+
+void factor_block_tridiagonal(std::span<const Block5> lower, std::span<const Block5> diag,
+                              std::span<const Block5> upper, std::span<FactoredRow> rows) {
+  factor_rows<double>(lower, diag, upper, rows);
+}
+void factor_block_tridiagonal(std::span<const Block5> lower, std::span<const Block5> diag,
+                              std::span<const Block5> upper, std::span<FactoredRowSingle> rows) {
+  factor_rows<float>(lower, diag, upper, rows);
+}
+void solve_factored_block_tridiagonal(std::span<const FactoredRow> rows, std::span<Vec5> rhs) {
+  solve_rows<double>(rows, rhs);
+}
+void solve_factored_block_tridiagonal(std::span<const FactoredRowSingle> rows, std::span<Vec5> rhs) {
+  solve_rows<float>(rows, rhs);
 }
 
 }  // namespace fsi::fluid

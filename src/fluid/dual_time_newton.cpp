@@ -74,6 +74,9 @@ int DualTimeSolver::newton_krylov_update(double time_coefficient, double ur_floo
   // here, each GMRES product then costs substitutions only (AdiSolver::factor).
   {
     const ScopedSeconds factor_timer(timings_.preconditioner_factor);
+    adi_.set_factor_precision(options_.krylov.single_precision_factors
+                                  ? AdiSolver::FactorPrecision::single_precision
+                                  : AdiSolver::FactorPrecision::double_precision);
     adi_.factor(q_, dtau_, time_coefficient, ur_floor);
   }
   auto precondition = [&](const KrylovVector& v, KrylovVector& out) {

@@ -335,6 +335,32 @@ std::uint64_t fluid_case_bytes_per_cell(bool viscous, bool unsteady) {
   return geometry + residual + solver + time + output;
 }
 
+NewtonKrylovBytes newton_krylov_bytes_per_cell(int krylov_vectors, bool single_precision_factors) {
+  constexpr std::uint64_t q = 5 * sizeof(double);
+  const std::uint64_t entry = single_precision_factors ? sizeof(float) : sizeof(double);
+  NewtonKrylovBytes b;
+  // DualTimeSolver qp_, rp_, dq_; AdiSolver::factor: lower, inverse pivot, reduced upper
+  // (5x5 each) per real cell and direction
+  b.fields = 3 * q;
+  b.factors = 3 * 75 * entry;
+  // solve_gmres: the basis (m + 1) and r, t, w; newton_krylov_update: x0, r0, b, y, z and
+  // the temporaries of a product (−v, x0 + εv, the packed R*, the unscaled y): 12 in all
+  const std::uint64_t m = krylov_vectors > 0 ? static_cast<std::uint64_t>(krylov_vectors) : 0;
+  b.transient = (m + 1 + 12) * q;
+  return b;
+}
+
+std::uint64_t fluid_case_bytes_per_cell(const CaseFile& c, bool unsteady) {
+  std::uint64_t bytes = fluid_case_bytes_per_cell(!c.boolean("flow.inviscid"), unsteady);
+  if (unsteady && c.string("inner.solver") == "newton_krylov") {
+    const NewtonKrylovBytes nk =
+        newton_krylov_bytes_per_cell(static_cast<int>(c.integer("inner.krylov_vectors")),
+                                     c.boolean("inner.preconditioner_single_precision"));
+    bytes += nk.per_cell();
+  }
+  return bytes;
+}
+
 MultiblockGrid read_grid(const CaseFile& c, std::uint64_t bytes_per_cell) {
   return make_grid_impl(c, bytes_per_cell);
 }
@@ -426,6 +452,10 @@ void declare_inner_keys(CaseSchema& s) {
                  "newton_krylov: GMRES minimises the linear residual in the inner criterion's norm (right "
                  "preconditioning) instead of the ADI-preconditioned residual (left)",
                  true));
+  s.add(bool_key("inner.preconditioner_single_precision",
+                 "newton_krylov: keep the ADI preconditioner's factors in single precision (computed in "
+                 "double, stored rounded: about 0.9 kB per cell less; the converged steps are the same)",
+                 false));
   s.add(bool_key("inner.krylov_frozen_ur",
                  "newton_krylov: Jacobian products keep the Newton step's reference velocity U_r (not "
                  "recomputed per perturbed state; the converged step is the same)",
@@ -483,6 +513,7 @@ DualTimeOptions read_dual_time_options(const CaseFile& c, double dt, const std::
   o.krylov.coarse_correction = c.boolean("inner.coarse_correction");
   o.krylov.right_preconditioned = c.boolean("inner.krylov_right_preconditioned");
   o.frozen_jacobian_ur = c.boolean("inner.krylov_frozen_ur");
+  o.krylov.single_precision_factors = c.boolean("inner.preconditioner_single_precision");
   o.line_search = static_cast<int>(c.integer("inner.line_search"));
   o.rounding_floor = c.real("inner.rounding_floor");
   o.pseudo_time_length = c.real("inner.pseudo_time_length");

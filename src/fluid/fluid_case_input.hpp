@@ -36,6 +36,23 @@ FlowConditions read_flow_conditions(const CaseFile& c);
 /// and output, from the data structures that hold them. For the memory check
 /// before a grid is built.
 std::uint64_t fluid_case_bytes_per_cell(bool viscous, bool unsteady);
+/// Heap bytes the newton_krylov inner solver adds to that (dual_time_newton.cpp), held
+/// from its first Newton step on: `fields` per cell, ghosts included (three work fields),
+/// and `factors` per real cell (the ADI preconditioner's line factors, 3 × 75 entries in
+/// double or float); and `transient` per real cell during each GMRES solve (the basis of
+/// krylov_vectors + 1 vectors and about 12 more solution-sized work vectors, gmres.cpp).
+struct NewtonKrylovBytes {
+  std::uint64_t fields = 0;
+  std::uint64_t factors = 0;
+  std::uint64_t transient = 0;
+  /// Per cell, ghosts included, counting the real-cell parts per cell: an upper bound.
+  std::uint64_t per_cell() const { return fields + factors + transient; }
+};
+NewtonKrylovBytes newton_krylov_bytes_per_cell(int krylov_vectors, bool single_precision_factors);
+/// fluid_case_bytes_per_cell from the case: [flow] inviscid and, when `unsteady`, the
+/// [inner] solver (newton_krylov: NewtonKrylovBytes::per_cell, with its krylov_vectors
+/// and preconditioner_single_precision).
+std::uint64_t fluid_case_bytes_per_cell(const CaseFile& c, bool unsteady);
 /// [grid] → a finalized grid (InputError naming the key). A generated grid is
 /// refused before it is built if it needs more than the available memory at
 /// `bytes_per_cell` (fluid_case_bytes_per_cell).

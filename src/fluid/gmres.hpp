@@ -43,6 +43,11 @@ struct KrylovOptions {
   /// b − A x is not where P⁻¹ is far from A⁻¹ (Saad 2003, §9.3.4). One more P⁻¹ action
   /// per cycle.
   bool right_preconditioned = false;
+  /// newton_krylov only (read by the dual-time solver, not by solve_gmres): store the
+  /// ADI preconditioner's line factors in single precision (AdiSolver::FactorPrecision):
+  /// ≈ 0.9 kB per cell less, the same Newton iteration up to a different preconditioner
+  /// rounding (the Krylov iterates change, not what Newton converges to).
+  bool single_precision_factors = false;
 };
 
 /// Throws InputError naming the field and the allowed range.

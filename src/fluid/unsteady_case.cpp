@@ -222,6 +222,8 @@ std::uint64_t fingerprint(const CaseFile& c, const MultiblockGrid& grid, const F
                    o.krylov.tolerance, o.rounding_floor, o.pseudo_time_length, o.krylov.coarse_correction);
   s += fmt::format("{}|{}|{}|{}|{}|", o.line_search, o.krylov.right_preconditioned, o.frozen_jacobian_ur,
                    o.min_inner, o.extrapolated_start);
+  // Appended only when on, so that the checkpoints written before the key existed still match.
+  if (o.krylov.single_precision_factors) s += "preconditioner_single_precision|";
   s += motion + fmt::format("|{}", c.real("initial.lift_velocity"));
   std::uint64_t h = io::fnv1a64({reinterpret_cast<const unsigned char*>(s.data()), s.size()});
   for (const auto& blk : grid.blocks()) {
@@ -270,7 +272,7 @@ UnsteadyCaseSummary run_fluid_unsteady_case(const CaseFile& c, io::OutputDir& ou
   // ---- input (every check before any output) ----
   const FlowConditions conditions = read_flow_conditions(c);
   const FreeStream fs = make_free_stream(conditions);
-  MultiblockGrid grid = read_grid(c, fluid_case_bytes_per_cell(!c.boolean("flow.inviscid"), true));
+  MultiblockGrid grid = read_grid(c, fluid_case_bytes_per_cell(c, true));
   const SpatialOptions spatial = read_spatial_options(c);
   const MotionInput motion = read_motion(c, grid);
   const TimeInput time = read_time(c, motion.frequency);

@@ -110,6 +110,42 @@ TEST(BlockTridiagonal, FactoredSolveMatchesDenseSolveForManyRightHandSides) {
                                            worst, 1e-13));
 }
 
+// Single-precision storage: every stored block is exactly the double factorisation's
+// block rounded to float (the recurrences run in double), and the solve with them is a
+// fixed linear map within the rounding of the factors of the double one.
+TEST(BlockTridiagonal, SinglePrecisionRowsAreTheDoubleRowsRounded) {
+  double worst = 0, worst_repeat = 0;
+  for (std::size_t n : {1u, 2u, 17u, 64u}) {
+    const System s = random_system(n, 71 + n);
+    std::vector<fsi::fluid::FactoredRow> rows(n);
+    std::vector<fsi::fluid::FactoredRowSingle> rows_f(n);
+    fsi::fluid::factor_block_tridiagonal(s.a, s.b, s.c, rows);
+    fsi::fluid::factor_block_tridiagonal(s.a, s.b, s.c, rows_f);
+    for (std::size_t i = 0; i < n; ++i) {
+      EXPECT_TRUE(rows_f[i].lower == rows[i].lower.cast<float>()) << "row " << i;
+      EXPECT_TRUE(rows_f[i].inverse_pivot == rows[i].inverse_pivot.cast<float>()) << "row " << i;
+      EXPECT_TRUE(rows_f[i].reduced_upper == rows[i].reduced_upper.cast<float>()) << "row " << i;
+    }
+    std::vector<Vec5> x = s.r, xf = s.r;
+    fsi::fluid::solve_factored_block_tridiagonal(rows, x);
+    fsi::fluid::solve_factored_block_tridiagonal(rows_f, xf);
+    double scale = 0;
+    for (const Vec5& v : x) scale = std::max(scale, v.cwiseAbs().maxCoeff());
+    for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, (xf[i] - x[i]).cwiseAbs().maxCoeff() / scale);
+    std::vector<Vec5> again = s.r;  // the same map every time (a fixed preconditioner)
+    fsi::fluid::solve_factored_block_tridiagonal(rows_f, again);
+    for (std::size_t i = 0; i < n; ++i) worst_repeat = std::max(worst_repeat, (again[i] - xf[i]).norm());
+  }
+  // Each stored entry carries a relative rounding of at most 2^-24 ≈ 6e-8; a solve through
+  // 3 products per row of a system with condition number O(10) amplifies that by O(10-100):
+  // 1e-5. It must also be clearly above double rounding (1e-12), or the rows were not
+  // rounded at all.
+  EXPECT_TRUE(
+      fsi::testing::report_at_most("float-stored factors vs double", "max rel. difference", worst, 1e-5));
+  EXPECT_GT(worst, 1e-12);
+  EXPECT_EQ(worst_repeat, 0.0);
+}
+
 TEST(BlockTridiagonal, SingularPivotNamesPosition) {
   System s = random_system(5, 3);
   s.b[0] = Block5::Identity();

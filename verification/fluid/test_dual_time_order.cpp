@@ -34,6 +34,7 @@ struct Study {
   bool coarse_correction = false;     // newton_krylov: UniformModeCorrection
   bool right_preconditioned = false;  // newton_krylov: GMRES in the criterion's norm
   bool frozen_ur = false;             // newton_krylov: U_r held in the Jacobian products
+  bool single_factors = false;        // newton_krylov: preconditioner factors stored in float
   bool extrapolated_start = false;    // each step starts from 2Q^n - Q^(n-1)
   double relative_tolerance = 1e-9;
   double absolute_tolerance = 1e-12;
@@ -114,6 +115,7 @@ Solution solve(const Study& st, int steps) {
     o.krylov.coarse_correction = st.coarse_correction;
     o.krylov.right_preconditioned = st.right_preconditioned;
     o.frozen_jacobian_ur = st.frozen_ur;
+    o.krylov.single_precision_factors = st.single_factors;
   }
   o.extrapolated_start = st.extrapolated_start;
   // Inner tolerance far below the temporal error of the finest compared level (~1e-5):
@@ -239,6 +241,33 @@ TEST(DualTimeOrder, RightPreconditioningAndFrozenUrLeaveTheStepSolution) {
     fsi::testing::report(name, "mean Newton steps per step", b.mean_inner, 0.0, true);
   }
   fsi::testing::report("vortex M0.05 N=16, left", "mean Newton steps per step", a.mean_inner, 0.0, true);
+}
+
+// Preconditioner factors stored in single precision (AdiSolver::FactorPrecision): a
+// different fixed preconditioner, so GMRES's iterates change but each Newton step still
+// solves the same linearised step to the GMRES tolerance, and the inner criterion
+// (1e-9 relative) decides the step's solution: the same as with double factors to
+// ~1e-8 of |u∞| (as between the preconditioning sides above), far inside the temporal
+// error. The Newton steps per step (reported) may differ only through the Krylov
+// iterates: at most one more per step on average (GMRES tolerance 1e-2 per Newton step,
+// which a 1e-7 relative change of the preconditioner cannot move by a whole step).
+TEST(DualTimeOrder, SinglePrecisionFactorsLeaveTheStepSolution) {
+  const int steps = 16;
+  Study st = low_mach_study(0.05, false);
+  st.right_preconditioned = st.frozen_ur = true;  // the coupled cases' settings
+  const Solution a = solve(st, steps);
+  const Solution fine = solve(st, 2 * steps);
+  const double temporal = velocity_error(*a.grid, a.q, fine.q);
+  st.single_factors = true;
+  const Solution b = solve(st, steps);
+  const double d = velocity_error(*a.grid, a.q, b.q);
+  EXPECT_TRUE(fsi::testing::report_at_most("vortex M0.05 N=16, float vs double factors",
+                                           "RMS velocity difference", d, 1e-7));
+  EXPECT_LT(d, 1e-3 * temporal);
+  fsi::testing::report("vortex M0.05 N=16, double factors", "mean Newton steps per step", a.mean_inner, 0.0,
+                       true);
+  EXPECT_TRUE(fsi::testing::report_at_most("vortex M0.05 N=16, float factors", "mean Newton steps per step",
+                                           b.mean_inner, a.mean_inner + 1.0));
 }
 
 // extrapolated_start: each step's iterations start from 2Qⁿ − Qⁿ⁻¹, whose error is

@@ -16,8 +16,10 @@
 #include <unistd.h>
 
 #include "core/error.hpp"
+#include "core/log.hpp"
 #include "fluid/adi.hpp"
 #include "fluid/boundary_conditions.hpp"
+#include "fluid/dual_time.hpp"
 #include "fluid/fluid_case.hpp"
 #include "fluid/fluid_case_input.hpp"
 #include "fluid/grid_generators.hpp"
@@ -215,6 +217,78 @@ TEST(FluidCase, MemoryEstimateMatchesTheHeapARunUses) {
   std::printf("heap used %.0f bytes per cell, estimate %.0f\n", used / cells, estimate / cells);
   EXPECT_GT(estimate, 0.8 * used);
   EXPECT_LT(estimate, 1.25 * used);
+}
+
+// The same for an unsteady run with the newton_krylov inner solver, whose storage comes
+// on first use and in part only during GMRES (newton_krylov_bytes_per_cell): the peak of
+// the process's resident memory (VmHWM, reset through /proc/self/clear_refs) over the
+// construction and one physical step of 2 Newton steps × 20 GMRES products, against the
+// estimate with its per-real-cell parts counted per real cell (the case check counts them
+// per cell, an upper bound by the ghost fraction: 1.5 on this small box), for double and
+// single-precision factors. Within 25% as above (plus page and thread-stack granularity,
+// small at 39k cells).
+TEST(FluidCase, NewtonKrylovMemoryEstimateMatchesThePeakOfAStep) {
+  const auto status_kb = [](const std::string& key) {
+    std::ifstream in("/proc/self/status");
+    std::string line;
+    while (std::getline(in, line))
+      if (line.rfind(key + ":", 0) == 0) return std::stod(line.substr(key.size() + 1));
+    return -1.0;
+  };
+  for (const bool single : {false, true}) {
+    malloc_trim(0);  // what earlier tests freed goes back to the system: new storage faults in
+    {
+      std::ofstream reset("/proc/self/clear_refs");
+      reset << "5";
+      reset.flush();
+      if (!reset) GTEST_SKIP() << "/proc/self/clear_refs not writable: the peak cannot be reset";
+    }
+    const double rss0 = status_kb("VmRSS");
+    if (rss0 < 0 || status_kb("VmHWM") < 0) GTEST_SKIP() << "no VmRSS/VmHWM in /proc/self/status";
+    double cells = 0.0, real_cells = 0.0;
+    {
+      FlowConditions fc;
+      fc.mach = 0.1;
+      fc.reynolds = 1.0e4;
+      const FreeStream fs = make_free_stream(fc);
+      BoxSpec b;
+      b.ni = b.nj = 40;
+      b.nk = 16;
+      b.distortion = 0.05;
+      MultiblockGrid g = cartesian_box(b);
+      BoundaryConditions bcs(g, fs);
+      SpatialOptions so;
+      so.set_preconditioning(true);
+      Residual res(g, fs.gas, so);
+      DualTimeOptions o;
+      o.dt = 0.01;
+      o.inner_solver = InnerSolver::newton_krylov;
+      o.max_inner = 2;
+      o.relative_tolerance = 1e-300;  // never met: the whole 2 × 20 products
+      o.absolute_tolerance = o.rounding_floor = 0.0;
+      o.cfl = o.cfl_start = 5.0;
+      o.krylov.restart = o.krylov.max_iterations = 20;
+      o.krylov.tolerance = 1e-300;
+      o.krylov.right_preconditioned = true;
+      o.krylov.single_precision_factors = single;
+      FlowField q(g, fs.primitive);
+      DualTimeSolver solver(g, res, bcs, q, o);
+      const fsi::log::Level was = fsi::log::level();
+      fsi::log::set_level(fsi::log::Level::error);  // "not converged" is the point here
+      (void)solver.advance(nullptr);
+      fsi::log::set_level(was);
+      cells = static_cast<double>((b.ni + 4) * (b.nj + 4) * (b.nk + 4));
+      real_cells = static_cast<double>(b.ni * b.nj * b.nk);
+    }
+    const double peak = (status_kb("VmHWM") - rss0) * 1024.0 / cells;
+    const NewtonKrylovBytes nk = newton_krylov_bytes_per_cell(20, single);
+    const double estimate = static_cast<double>(fluid_case_bytes_per_cell(true, true) + nk.fields) +
+                            static_cast<double>(nk.factors + nk.transient) * real_cells / cells;
+    std::printf("%s factors: peak %.0f bytes per cell, estimate %.0f\n", single ? "float" : "double", peak,
+                estimate);
+    EXPECT_GT(estimate, 0.8 * peak) << (single ? "float" : "double");
+    EXPECT_LT(estimate, 1.25 * peak) << (single ? "float" : "double");
+  }
 }
 
 // ---- [grid] generator = "wing", partial-face patches and periodic maps from the case file ----
