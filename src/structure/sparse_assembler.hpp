@@ -65,6 +65,9 @@ class SparseAssembler {
   /// colour in parallel when `parallel` is true. `body` may call add_matrix /
   /// add_vector for its own element e without locking. An exception thrown
   /// by `body` is rethrown (the first one) after the colour has finished.
+  /// When no colour would run in parallel (`parallel` false, or every colour
+  /// below set_min_parallel_colour), one serial pass in element order (cache
+  /// locality); an exception then leaves at once.
   void for_each_element(const std::function<void(int)>& body, bool parallel = true) const;
 
   /// Colours with fewer elements run serially (default 256: a team barrier

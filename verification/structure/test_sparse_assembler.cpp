@@ -3,6 +3,7 @@
 #include "structure/sparse_assembler.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <random>
 #include <set>
@@ -102,6 +103,38 @@ TEST(SparseAssembler, ColoursShareNoEquation) {
     if (rep == 0) a.for_each_element([&](int e) { a.add_vector(e, Eigen::VectorXd::Ones(18), f1); }, false);
     EXPECT_EQ((f1 - f2).cwiseAbs().maxCoeff(), 0.0);  // integer-valued sums: exact
   }
+}
+
+// With every colour below the parallel threshold the elements go in element order
+// (one pass, for cache locality), whatever `parallel` and the thread count: each
+// element once, the assembled matrix that of the colour-by-colour pass up to the order
+// of additions, and the same bit for bit on 1 and 2 threads.
+TEST(SparseAssembler, SmallColoursRunInElementOrderAtAnyThreadCount) {
+  const RandomMesh m = make_mesh(60, 400, 7);
+  SparseAssembler a(m.dofs, m.n);
+  ASSERT_GE(a.num_colours(), 2);
+  std::vector<int> order;
+  a.for_each_element([&](int e) { order.push_back(e); }, true);  // default threshold 256 > every colour
+  std::vector<int> natural(400);
+  for (int e = 0; e < 400; ++e) natural[e] = e;
+  EXPECT_EQ(order, natural);
+  auto assemble = [&](bool parallel) {
+    a.zero();
+    a.for_each_element([&](int e) { a.add_matrix(e, m.ke[e]); }, parallel);
+    return Eigen::MatrixXd(a.matrix());
+  };
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const Eigen::MatrixXd one = assemble(true);
+  omp_set_num_threads(2);
+  const Eigen::MatrixXd two = assemble(true);
+  omp_set_num_threads(threads);
+  EXPECT_EQ((one - two).cwiseAbs().maxCoeff(), 0.0);
+  a.set_min_parallel_colour(1);  // now every colour is a team's: colour by colour
+  const Eigen::MatrixXd coloured = assemble(true);
+  // the same sums in another order: ~ε·(elements per DOF), as against the dense assembly
+  EXPECT_TRUE(fsi::testing::report_at_most("element order vs colour order", "rel. difference",
+                                           (one - coloured).norm() / coloured.norm(), 1e-14));
 }
 
 TEST(SparseAssembler, RejectsOutOfRangeEquation) {
