@@ -12,7 +12,10 @@ last window ends at the run's end (periods 2.75: windows t/T 0.75-1.75 and 1.75-
 last window: mean C_T, mean C_P, eta = C_T/C_P, tip amplitude ratio and lag behind the root (first-harmonic
 fits), the single-mode wet first-bending estimate, mean sub-iterations, the steps whose coupling or fluid solve
 did not converge, and dCT_pct / dtip_pct / dlag_deg, the change from the window before (how periodic the point
-is; empty where the run has one window).
+is; empty where the run has one window). decay_periods = ln(100) f / (2 pi zeta f1): the forcing periods over
+which the wet mode's free response (the start-up transient of a run from rest) falls to 1 % of its size, from
+that single-mode estimate (f the forcing frequency; empty where zeta or f1 is not positive): how many periods
+a point needs before its window is periodic.
 
 Section loads (where the run folder has <wing>_fsi_span_loads.csv of span_loads.py: the section normal force
 c_n(y/s) at the last period's quarters t/T = 0, 0.25, 0.5, 0.75): reversal_y_over_s is the mean, over the
@@ -43,7 +46,8 @@ import span_loads  # noqa: E402
 
 WINGS = ("flexible", "highly_flexible")
 COLUMNS = ["wing", "kG", "mach", "window_end_t_over_T", "steps", "mean_C_T", "mean_C_P", "efficiency",
-           "tip_amplitude_ratio", "tip_phase_lag_deg", "wet_frequency_hz", "wet_damping_ratio", "mean_subiterations",
+           "tip_amplitude_ratio", "tip_phase_lag_deg", "wet_frequency_hz", "wet_damping_ratio", "decay_periods",
+           "mean_subiterations",
            "unconverged_coupling_steps", "unconverged_fluid_steps", "dCT_pct", "dtip_pct", "dlag_deg",
            "reversal_y_over_s", "reversal_quarters"]
 SPAN_COLUMNS = ["wing", "kG", "t_over_T", "y_over_s", "c_n"]
@@ -57,6 +61,14 @@ def toml_number(text, section, key):
         if k:
             return float(k.group(1))
     raise SystemExit(f"no '{key} = <number>' in [{section}] of the case file")
+
+
+def decay_periods(f, f1, zeta):
+    """Forcing periods (frequency f) for a mode of frequency f1 and damping ratio zeta to decay to 1 %:
+    the envelope e^(-2 pi zeta f1 t) reaches 0.01 at t = ln(100) / (2 pi zeta f1), i.e. f t periods."""
+    if not (f1 > 0.0 and zeta > 0.0 and math.isfinite(f1) and math.isfinite(zeta)):
+        return float("nan")
+    return math.log(100.0) * f / (2.0 * math.pi * zeta * f1)
 
 
 def run_row(wing, kg, folder):
@@ -75,6 +87,7 @@ def run_row(wing, kg, folder):
                mean_C_T=last["mean_C_T"], mean_C_P=last["mean_C_P"], efficiency=last["mean_C_T"] / last["mean_C_P"],
                tip_amplitude_ratio=last["tip_amplitude_ratio"], tip_phase_lag_deg=last["tip_phase_lag_deg"],
                wet_frequency_hz=last["wet_frequency_hz"], wet_damping_ratio=last["wet_damping_ratio"],
+               decay_periods=decay_periods(f, last["wet_frequency_hz"], last["wet_damping_ratio"]),
                mean_subiterations=last["mean_subiterations"],
                unconverged_coupling_steps=int((h["coupling_converged"] == 0).sum()),
                unconverged_fluid_steps=int((h["fluid_converged"] == 0).sum()),

@@ -125,6 +125,12 @@ def main():
             expect(f"{tag} dtip_pct", float(row["dtip_pct"]), 0.0)
             expect(f"{tag} dlag_deg", float(row["dlag_deg"]), 0.0)
             expect(f"{tag} sub-iterations", float(row["mean_subiterations"]), 4.5)
+            # the 1 % decay of the wet mode: e^(-2 pi zeta f1 N / f) = 0.01 with the row's own estimate
+            f, f1, zeta = float(row["kG"]) / (math.pi * 0.1), float(row["wet_frequency_hz"]), float(row["wet_damping_ratio"])
+            if f1 > 0 and zeta > 0:
+                expect(f"{tag} decay periods", math.exp(-2 * math.pi * zeta * f1 * float(row["decay_periods"]) / f), 0.01)
+            elif not math.isnan(float(row["decay_periods"])):
+                errors.append(f"{tag} decay_periods {row['decay_periods']} without a positive wet estimate")
             bad = 1 if (row["wing"], float(row["kG"])) == ("flexible", 1.0) else 0
             expect(f"{tag} unconverged coupling steps", float(row["unconverged_coupling_steps"]), bad)
             rev, quarters = REVERSAL.get((row["wing"], float(row["kG"])), (float("nan"), float("nan")))
