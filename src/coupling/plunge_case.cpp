@@ -93,6 +93,12 @@ void declare_fsi_plunge_case(CaseSchema& s) {
       .required()
       .positive();
   s.add(real_key("motion.phase", "phase phi of z0 sin(2 pi f t + phi)", "deg", 0.0)).range(-360.0, 360.0);
+  s.add(
+       real_key("motion.ramp_periods",
+                "start ramp: the amplitude rises from 0 to z0 over this many periods by a quintic smoothstep "
+                "(continuous velocity and acceleration; 0: none, the seed's start)",
+                "", 0.0))
+      .range(0.0, 1000.0);
   s.add(integer_key("time.steps_per_period", "coupled steps per plunge period", 64)).range(4, 1000000);
   s.add(real_key("time.periods", "plunge periods to run", "", 4.0)).positive();
   // coupling
@@ -180,7 +186,8 @@ PlungeRunSummary run_one(const CaseFile& c, const PlungeInput& in, const PlungeP
     c.fail("output.tip_group", e.what());
   }
   if (tip.empty()) c.fail("output.tip_group", "names an empty node group");
-  auto plunge = std::make_shared<structure::PlungeMotion>(in.z0, omega, in.phase, Vec3::UnitZ());
+  auto plunge =
+      std::make_shared<structure::PlungeMotion>(in.z0, omega, in.phase, Vec3::UnitZ(), in.ramp_periods / p.f);
   const auto rigid_si = [plunge](double t) {
     RigidMotion r;
     r.translation = plunge->displacement(t);

@@ -76,6 +76,11 @@ PlungeInput read_plunge_input(const CaseFile& c, const structure::ShellModel& mo
   in.fit_periods = c.real("response.periods");
   in.participation = c.real("response.participation");
   if (in.fit_periods > periods) c.fail("response.periods", fmt::format("exceeds time.periods = {}", periods));
+  in.ramp_periods = c.real("motion.ramp_periods");
+  if (in.ramp_periods > periods - in.fit_periods)
+    c.fail("motion.ramp_periods",
+           fmt::format("= {} must end before the fitted window: at most time.periods - response.periods = {}",
+                       in.ramp_periods, periods - in.fit_periods));
   in.hht = structure::read_hht_options(c, "shell", model);
   in.dynamics.inertia = structure::read_inertia_options(c);
   in.dynamics.frame = structure::MotionFrame::moving;
@@ -165,6 +170,8 @@ std::uint64_t plunge_fingerprint(const CaseFile& c, const PlungeInput& in, const
                         "coupling.predictor", "deformation.kernel", "interface.foot"})
     h.text(c.string(k));
   for (const char* k : {"flow.inviscid", "numerics.preconditioning"}) h.integer(c.boolean(k) ? 1 : 0);
+  // Hashed only when on, so that the checkpoints written before the key existed still match.
+  if (c.real("motion.ramp_periods") > 0.0) h.real(c.real("motion.ramp_periods"));
   for (const char* k : {"shell.max_iterations", "coupling.max_subiterations", "coupling.reused_steps",
                         "deformation.max_centres"})
     h.integer(c.integer(k));

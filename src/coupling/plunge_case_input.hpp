@@ -38,6 +38,7 @@ struct PlungeInput {
   fluid::FlowConditions conditions;
   fluid::SpatialOptions spatial;
   double z0 = 0.0, phase = 0.0, chord = 0.0;
+  double ramp_periods = 0.0;  ///< motion.ramp_periods: the plunge's start ramp, in periods
   structure::HhtOptions hht;
   structure::ShellDynamicsOptions dynamics;
   ConvergenceMeasure measure;

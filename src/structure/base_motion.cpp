@@ -52,21 +52,48 @@ Vec3 BaseMotion::point_acceleration(const Vec3& x, double t) const {
   return angular_acceleration(t).cross(r) + w.cross(w.cross(r)) + acceleration(t);
 }
 
-PlungeMotion::PlungeMotion(double amplitude, double omega, double phase, const Vec3& direction)
-    : z0_(amplitude), omega_(omega), phase_(phase) {
+PlungeMotion::PlungeMotion(double amplitude, double omega, double phase, const Vec3& direction,
+                           double ramp_time)
+    : z0_(amplitude), omega_(omega), phase_(phase), ramp_(ramp_time) {
   check_law(amplitude, omega, phase, direction, "plunge", "direction");
+  if (!(ramp_time >= 0.0) || !std::isfinite(ramp_time))
+    throw InputError(fmt::format("plunge motion: ramp time = {} must be finite and >= 0 [s]", ramp_time));
   n_ = direction.normalized();
 }
 
-// seed §4.1: root plunge z0 sin(ωt + φ) (seed eq. 26a with θ_p = 0).
+namespace {
+// The start ramp r(t) and its first two derivatives (PlungeMotion): the quintic
+// smoothstep of τ = t/T_r, r = 1 for T_r = 0.
+struct Ramp {
+  double r = 1.0, dr = 0.0, ddr = 0.0;
+};
+Ramp ramp_at(double t, double tr) {
+  if (tr <= 0.0 || t >= tr) return {};
+  if (t <= 0.0) return {0.0, 0.0, 0.0};
+  const double s = t / tr;
+  return {s * s * s * (10.0 + s * (-15.0 + 6.0 * s)), 30.0 * s * s * (1.0 - s) * (1.0 - s) / tr,
+          60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / (tr * tr)};
+}
+}  // namespace
+
+// seed §4.1: root plunge z0 sin(ωt + φ) (seed eq. 26a with θ_p = 0), times the start
+// ramp r(t) (an addition to the seed; r = 1 by default): u = r s, u' = r' s + r s',
+// u'' = r'' s + 2 r' s' + r s''.
 Vec3 PlungeMotion::displacement(double t) const {
-  return z0_ * std::sin(omega_ * t + phase_) * n_;
+  if (ramp_ <= 0.0 || t >= ramp_) return z0_ * std::sin(omega_ * t + phase_) * n_;
+  return ramp_at(t, ramp_).r * z0_ * std::sin(omega_ * t + phase_) * n_;
 }
 Vec3 PlungeMotion::velocity(double t) const {
-  return z0_ * omega_ * std::cos(omega_ * t + phase_) * n_;
+  if (ramp_ <= 0.0 || t >= ramp_) return z0_ * omega_ * std::cos(omega_ * t + phase_) * n_;
+  const Ramp g = ramp_at(t, ramp_);
+  const double s = std::sin(omega_ * t + phase_), c = std::cos(omega_ * t + phase_);
+  return z0_ * (g.dr * s + g.r * omega_ * c) * n_;
 }
 Vec3 PlungeMotion::acceleration(double t) const {
-  return -z0_ * omega_ * omega_ * std::sin(omega_ * t + phase_) * n_;
+  if (ramp_ <= 0.0 || t >= ramp_) return -z0_ * omega_ * omega_ * std::sin(omega_ * t + phase_) * n_;
+  const Ramp g = ramp_at(t, ramp_);
+  const double s = std::sin(omega_ * t + phase_), c = std::cos(omega_ * t + phase_);
+  return z0_ * (g.ddr * s + 2.0 * g.dr * omega_ * c - g.r * omega_ * omega_ * s) * n_;
 }
 
 FlapMotion::FlapMotion(double amplitude, double omega, double phase, const Vec3& axis, const Vec3& pivot)

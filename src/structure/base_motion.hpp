@@ -61,11 +61,17 @@ class NoMotion final : public BaseMotion {
   Vec3 angular_acceleration(double) const override { return Vec3::Zero(); }
 };
 
-/// u_p = z0 sin(ωt + φ) n.
+/// u_p = r(t) z0 sin(ωt + φ) n, with the start ramp r = 1 (default) or, for a ramp time
+/// T_r > 0, the quintic smoothstep r = 10τ³ − 15τ⁴ + 6τ⁵ of τ = t/T_r on [0, T_r] (0 before,
+/// 1 after): r, r' and r'' are continuous, so the support's velocity and acceleration
+/// are too, and a run from rest starts without the jump of the support's acceleration
+/// that excites the structure's free modes (their start-up transient decays over
+/// ln(100)/(2πζf₁) s, many periods for a lightly damped mode).
 class PlungeMotion final : public BaseMotion {
  public:
-  /// Throws InputError for a non-finite z0, ω < 0, a non-finite φ or a zero direction.
-  PlungeMotion(double amplitude, double omega, double phase, const Vec3& direction);
+  /// Throws InputError for a non-finite z0, ω < 0, a non-finite φ, a zero direction or a
+  /// ramp time that is negative or not finite.
+  PlungeMotion(double amplitude, double omega, double phase, const Vec3& direction, double ramp_time = 0.0);
   std::string type() const override { return "plunge"; }
   Vec3 displacement(double t) const override;
   Vec3 velocity(double t) const override;
@@ -73,9 +79,10 @@ class PlungeMotion final : public BaseMotion {
   Vec3 rotation(double) const override { return Vec3::Zero(); }
   Vec3 angular_velocity(double) const override { return Vec3::Zero(); }
   Vec3 angular_acceleration(double) const override { return Vec3::Zero(); }
+  double ramp_time() const { return ramp_; }
 
  private:
-  double z0_, omega_, phase_;
+  double z0_, omega_, phase_, ramp_;
   Vec3 n_;
 };
 

@@ -214,6 +214,37 @@ TEST(PlungeCase, ConvergesWithWaterUnitsAndRestartsBitForBit) {
   }
 }
 
+// motion.ramp_periods reaches the one plunge law that moves the shell's support, the
+// fluid grid and the power: the root follows r(t) z0 cos(ωt) with the quintic smoothstep
+// r over 2 of the 4 steps (r = 1/2 at the first step, 1 from the second), and the power
+// uses the ramped velocity r' z0 cos ωt − r z0 ω sin ωt (hand formulas).
+TEST(PlungeCase, RampedStartMovesTheRootByTheSmoothstep) {
+  const fs::path dir = fresh("ramp");
+  std::string t = case_text(4.0 / 16.0);
+  t.replace(t.find("phase = 90.0"), 12, "phase = 90.0\nramp_periods = 0.125");
+  const auto s = run(t, dir);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].unconverged_steps, 0);
+  std::vector<std::string> h;
+  const auto rows = read_csv(dir / "wing_history.csv", h);
+  ASSERT_EQ(rows.size(), 4u);
+  const auto col = [&](const std::string& name) { return fsi::testing::csv_column(h, name); };
+  const double omega = 2.0 * 1.82 * 0.3 / 0.1, tr = 0.125 * 2.0 * std::numbers::pi / omega;
+  for (const auto& r : rows) {
+    const double time = r[col("time")], x = std::min(time / tr, 1.0);
+    const double ramp = x * x * x * (10.0 - 15.0 * x + 6.0 * x * x);
+    const double dramp = 30.0 * x * x * (1.0 - x) * (1.0 - x) / tr;
+    EXPECT_NEAR(r[col("root_z")], ramp * 0.0175 * std::cos(omega * time), 1e-15) << "t = " << time;
+    const double v_root = 0.0175 * (dramp * std::cos(omega * time) - ramp * omega * std::sin(omega * time));
+    const double q_a = 0.5 * 1000.0 * 0.09 * 0.03;
+    EXPECT_NEAR(r[col("C_P_root")], -r[col("Fz")] * v_root / (q_a * 0.3),
+                1e-12 * std::abs(r[col("Fz")] * v_root / (q_a * 0.3)) + 1e-15)
+        << "t = " << time;
+  }
+  EXPECT_NEAR(rows[0][col("root_z")], 0.5 * 0.0175 * std::cos(omega * tr / 2.0), 1e-15);  // r(T_r/2) = 1/2
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
 TEST(PlungeCase, BadInputIsNamedAndWritesNothing) {
   const auto fails_with = [](const std::string& text, const std::string& key) {
     const fs::path dir = fresh("bad");
@@ -236,6 +267,9 @@ TEST(PlungeCase, BadInputIsNamedAndWritesNothing) {
   t = case_text(0.125);
   t.replace(t.find("[response]\nperiods = 0.125"), 26, "[response]\nperiods = 0.5");
   fails_with(t, "response.periods");
+  t = case_text(0.125);  // a ramp that runs into the fitted window (0.125 of 0.125 periods)
+  t.replace(t.find("phase = 90.0"), 12, "phase = 90.0\nramp_periods = 0.0625");
+  fails_with(t, "motion.ramp_periods");
   t = case_text(0.125);
   t.replace(t.find("kG = 1.82"), 9, "kG = 1.82\nfrequency = 2.0");
   fails_with(t, "motion.frequency");

@@ -45,6 +45,51 @@ TEST(BaseMotion, PlungeDerivativesMatchFiniteDifferences) {
                                            worst, 1e-8));
 }
 
+// The start ramp: u = r(t) s(t) with the quintic smoothstep r over T_r. Inside the ramp
+// the analytic velocity and acceleration against 4th-order differences, with the order
+// shown (halving h divides the error by ~16); at t = 0 and T_r, where only r, r', r''
+// are continuous, the velocity and the acceleration are continuous (their one-sided
+// values at ±1e-9 s agree to O(1e-9 ω) relative); before 0 the support rests, after T_r
+// the law is the unramped one exactly.
+TEST(BaseMotion, RampedPlungeIsSmoothAndBecomesThePlainLaw) {
+  const double tr = 0.5;
+  const PlungeMotion m(0.0175, kOmega, 0.3, Vec3(0, 0.2, 1.0), tr),
+      plain(0.0175, kOmega, 0.3, Vec3(0, 0.2, 1.0));
+  auto u = [&](double s) { return m.displacement(s); };
+  auto v = [&](double s) { return m.velocity(s); };
+  const double sv = kOmega * 0.0175, sa = kOmega * kOmega * 0.0175;
+  auto fd_error = [&](double h) {
+    double worst = 0.0;
+    for (double t : {0.06, 0.17, 0.25, 0.33, 0.44}) {  // stencils inside (0, T_r)
+      worst = std::max(worst, (fd1(u, t, h) - m.velocity(t)).norm() / sv);
+      worst = std::max(worst, (fd1(v, t, h) - m.acceleration(t)).norm() / sa);
+    }
+    return worst;
+  };
+  const double e1 = fd_error(8e-3), e2 = fd_error(4e-3);
+  // Truncation h⁴ u⁽⁵⁾/30 relative to ω z0, u⁽⁵⁾ = Σ C(5,k) r⁽ᵏ⁾ s⁽⁵⁻ᵏ⁾ ≈ 8 ω⁵ z0 here
+  // (r‴ ≈ 60/T_r³ against ω = 10.9/s): ≈ 1e-6 at h = 4 ms (measured 8e-7).
+  EXPECT_TRUE(fsi::testing::report_at_most("ramped plunge: derivatives vs FD (h = 4 ms)",
+                                           "max relative error", e2, 3e-6));
+  EXPECT_TRUE(
+      fsi::testing::report_at_least("ramped plunge: FD error ratio h/2", "order", std::log2(e1 / e2), 3.7));
+  for (double t0 : {0.0, tr}) {
+    const double eps = 1e-9;
+    EXPECT_LT((m.velocity(t0 + eps) - m.velocity(t0 - eps)).norm() / sv, 1e-7) << "t = " << t0;
+    EXPECT_LT((m.acceleration(t0 + eps) - m.acceleration(t0 - eps)).norm() / sa, 1e-7) << "t = " << t0;
+  }
+  EXPECT_EQ(m.displacement(-0.1).norm(), 0.0);
+  EXPECT_EQ(m.velocity(0.0).norm(), 0.0);
+  EXPECT_EQ(m.acceleration(0.0).norm(), 0.0);
+  for (double t : {tr, 0.61, 1.3}) {
+    EXPECT_EQ(m.displacement(t), plain.displacement(t)) << t;
+    EXPECT_EQ(m.velocity(t), plain.velocity(t)) << t;
+    EXPECT_EQ(m.acceleration(t), plain.acceleration(t)) << t;
+  }
+  EXPECT_THROW(PlungeMotion(0.0175, kOmega, 0.3, Vec3::UnitZ(), -1.0), InputError);
+  EXPECT_THROW(PlungeMotion(0.0175, kOmega, 0.3, Vec3::UnitZ(), std::nan("")), InputError);
+}
+
 TEST(BaseMotion, FlapDerivativesAndRigidPointKinematics) {
   const Vec3 pivot(0.0, 0.05, 0.0);
   const FlapMotion m(0.4, kOmega, -0.7, Vec3(1.0, 0.0, 0.1), pivot);
