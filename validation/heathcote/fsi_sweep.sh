@@ -12,6 +12,8 @@
 #                                                      rigid_sweep.sh: the low-Mach mapping's compressibility
 #                                                      error is O((kG M)^2), ~1 % in the lift amplitude at
 #                                                      every kG; plunge_section.md)
+#   [motion] ramp_periods = RAMP_PERIODS              (only when RAMP_PERIODS is set: the plunge's smooth start
+#                                                      ramp, plunge_case.cpp; a run continued must get the same)
 #   [time]   periods = 2.75 (PERIODS overrides)       (from rest; the windows t/T 0.75-1.75 and 1.75-2.75
 #                                                      give the last period and its change from the one
 #                                                      before: fsi_sweep.py reports both, so the reader sees
@@ -45,6 +47,9 @@ kgs=("$@")
 periods="${PERIODS:-2.75}"
 awk -v p="$periods" 'BEGIN { exit !(p + 0 >= 1.0 && p + 0 <= 100.0) }' ||
   { echo "fsi_sweep.sh: PERIODS must be a number in [1, 100], got '$periods'" >&2; exit 2; }
+ramp="${RAMP_PERIODS:-}"
+[ -z "$ramp" ] || awk -v r="$ramp" -v p="$periods" 'BEGIN { exit !(r ~ /^[0-9.]+$/ && r + 0 >= 0 && r + 0 <= p - 1.0) }' ||
+  { echo "fsi_sweep.sh: RAMP_PERIODS must be a number in [0, PERIODS - 1] (the last period is fitted), got '$ramp'" >&2; exit 2; }
 fsi="${FSI:-$root/build/release/bin/fsi}"
 [ -x "$fsi" ] || { echo "fsi_sweep.sh: no fsi at $fsi (build first: bash scripts/build.sh)" >&2; exit 2; }
 case_file="$root/cases/heathcote/${wing}_fsi.toml"
@@ -70,9 +75,9 @@ for kg in "${kgs[@]}"; do
   fi
   mkdir -p "$dir"
   # Section-aware edit: [response] also has a `periods` key.
-  awk -v kg="$kg" -v mach="$mach" -v periods="$periods" -v wing="$wing" '
+  awk -v kg="$kg" -v mach="$mach" -v periods="$periods" -v wing="$wing" -v ramp="$ramp" '
     /^\[/ { section = $0 }
-    section == "[motion]" && /^kG = / { print "kG = " kg; next }
+    section == "[motion]" && /^kG = / { print "kG = " kg; if (ramp != "") print "ramp_periods = " ramp; next }
     section == "[flow]" && /^mach = / { print "mach = " mach; next }
     section == "[time]" && /^periods = / { print "periods = " periods; next }
     section == "[case]" && /^description = / {
