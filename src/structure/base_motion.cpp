@@ -62,14 +62,13 @@ PlungeMotion::PlungeMotion(double amplitude, double omega, double phase, const V
 }
 
 namespace {
-// The start ramp r(t) and its first two derivatives (PlungeMotion): the quintic
-// smoothstep of τ = t/T_r, r = 1 for T_r = 0.
+// The start ramp r(t) and its first two derivatives (PlungeMotion) for t < T_r (the
+// callers take the plain law from T_r on): the quintic smoothstep of τ = t/T_r, 0 before 0.
 struct Ramp {
-  double r = 1.0, dr = 0.0, ddr = 0.0;
+  double r = 0.0, dr = 0.0, ddr = 0.0;
 };
 Ramp ramp_at(double t, double tr) {
-  if (tr <= 0.0 || t >= tr) return {};
-  if (t <= 0.0) return {0.0, 0.0, 0.0};
+  if (t <= 0.0) return {};
   const double s = t / tr;
   return {s * s * s * (10.0 + s * (-15.0 + 6.0 * s)), 30.0 * s * s * (1.0 - s) * (1.0 - s) / tr,
           60.0 * s * (1.0 - s) * (1.0 - 2.0 * s) / (tr * tr)};
