@@ -133,13 +133,19 @@ void CrShellTriangle::evaluate(const std::array<Vec3, 3>& x, const std::array<Ma
     throw NumericalError("cr_shell: internal force is not finite (local element or state NaN)");
   if (!K) return;
 
+  // The thin fixed-size products below (3×3 · 3×18, 18×18 · 18×3, 18×3 · 3×18) are
+  // lazyProduct (coefficient-based): Eigen otherwise sends any product with rows +
+  // cols + depth > 20 to its blocked GEMM, whose packing made it ~16% of a shell
+  // evaluation in perf (issue 9).
   // K_a = B_aᵀ K_l B_a + K_h (Battini & Pacoste 2002; K_h per node). B_a is
   // block diagonal, so only the rotation rows/columns of K_l are transformed.
   Mat18 ka = kl;
   for (int i = 0; i < 3; ++i) {
-    ka.middleRows<3>(6 * i + 3) = tinv[i].transpose() * ka.middleRows<3>(6 * i + 3).eval();  // B_aᵀ K_l
+    ka.middleRows<3>(6 * i + 3) =
+        tinv[i].transpose().lazyProduct(ka.middleRows<3>(6 * i + 3).eval());  // B_aᵀ K_l
     if (form != TangentForm::ba_one_side)
-      ka.middleCols<3>(6 * i + 3) = ka.middleCols<3>(6 * i + 3).eval() * tinv[i];  // (B_aᵀ K_l) B_a
+      ka.middleCols<3>(6 * i + 3) =
+          ka.middleCols<3>(6 * i + 3).eval().lazyProduct(tinv[i]);  // (B_aᵀ K_l) B_a
   }
   if (form != TangentForm::without_kh) {
     for (int i = 0; i < 3; ++i) {
@@ -157,7 +163,7 @@ void CrShellTriangle::evaluate(const std::array<Vec3, 3>& x, const std::array<Ma
     Eigen::Matrix<double, Rows, 3> mean = Eigen::Matrix<double, Rows, 3>::Zero();
     for (int j = 0; j < 3; ++j) mean += m.template middleCols<3>(6 * j) / 3.0;
     for (int j = 0; j < 3; ++j) r.template middleCols<3>(6 * j) -= mean;  // − m T
-    r.noalias() -= (m * A) * G.transpose();                               // − m A Gᵀ
+    r.noalias() -= m.lazyProduct(A).eval().lazyProduct(G.transpose());    // − m A Gᵀ
     return r;
   };
   const Mat18 kap = right(ka);
@@ -166,12 +172,12 @@ void CrShellTriangle::evaluate(const std::array<Vec3, 3>& x, const std::array<Ma
   // − F₂ Gᵀ: rotation of the frame carrying n (seed eq. 12, second term).
   Mat18x3 f2;
   for (int b = 0; b < 6; ++b) f2.block<3, 3>(3 * b, 0) = rotation::spin(n.segment<3>(3 * b));
-  khat.noalias() -= f2 * G.transpose();
+  khat.noalias() -= f2.lazyProduct(G.transpose());
 
   // − G F₁ᵀ P: variation of the projector (A and G depend on a_i).
   Mat18x3 f1 = Mat18x3::Zero();
   for (int i = 0; i < 3; ++i) f1.block<3, 3>(6 * i, 0) = rotation::spin(n.segment<3>(6 * i));
-  khat.noalias() -= G * right(Eigen::Matrix<double, 3, 18>(f1.transpose()));
+  khat.noalias() -= G.lazyProduct(right(Eigen::Matrix<double, 3, 18>(f1.transpose())));
 
   // K_g = E K̂ Eᵀ, E = diag(R_r, …, R_r).
   for (int r = 0; r < 6; ++r)
