@@ -2,7 +2,8 @@
 // with consistent CR inertia, plunging support, kG = 1.82) and its scaling with 4×
 // and 16× the elements: per step (predictor + Newton to convergence, the default
 // shell_dynamic tolerances) and its parts per Newton iteration (evaluation with
-// tangents, and the dynamic-tangent solve). Counters: Newton iterations per step,
+// tangents, and the dynamic-tangent solve: factorised, or by GMRES with the factors
+// of a nearby tangent). Counters: Newton iterations per step,
 // CPU time per Newton iteration and per element per Newton iteration (per_iteration,
 // per_element_iteration: printed with their unit, e.g. 16.4ms, in seconds in the
 // JSON), minor page faults per step.
@@ -90,21 +91,65 @@ void BM_Evaluate(benchmark::State& state) {
                          benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// A dynamic-tangent-like matrix M/(βh²) + K at the committed state and at the
+// predictor of the next step (a state one step away: what the kept factors of a
+// step's first Newton iteration see at worst).
+struct Tangents {
+  SparseMatrix now, next;
+  VecX rhs;
+};
+Tangents tangents(Setup& s) {
+  const DynamicState& c = s.hht->committed();
+  const double h = s.dt, be = s.hht->beta();
+  DynamicEvaluation ev;
+  Tangents t;
+  s.problem->evaluate(c.q, c.v, c.a, c.time + s.dt, true, ev);
+  t.now = SparseMatrix((1.0 / (be * h * h)) * ev.mass) + ev.stiffness;
+  t.rhs = ev.static_residual;
+  const VecX q1 = s.problem->retract(c.q, h * c.v + 0.5 * h * h * c.a);
+  s.problem->evaluate(q1, c.v, c.a, c.time + 2 * s.dt, true, ev);
+  t.next = SparseMatrix((1.0 / (be * h * h)) * ev.mass) + ev.stiffness;
+  return t;
+}
+
+// Direct: UMFPACK numeric factorisation + substitution (every Newton iteration of
+// reuse_factorization = false, the first one of each step otherwise).
 void BM_TangentSolve(benchmark::State& state) {
   Setup s = make(static_cast<int>(state.range(0)));
-  const DynamicState& c = s.hht->committed();
-  DynamicEvaluation ev;
-  s.problem->evaluate(c.q, c.v, c.a, c.time + s.dt, true, ev);
-  const double h = s.dt, be = s.hht->beta();
-  const SparseMatrix t = SparseMatrix((1.0 / (be * h * h)) * ev.mass) + ev.stiffness;
-  for (auto _ : state) benchmark::DoNotOptimize(s.problem->solve(t, ev.static_residual));
+  const Tangents t = tangents(s);
+  SparseSolver lu(SparseSolver::Kind::lu, "tangent");
+  for (auto _ : state) {
+    lu.factorize(t.now);
+    benchmark::DoNotOptimize(lu.solve(t.rhs));
+  }
   state.counters["dofs"] = s.problem->num_unknowns();
+}
+
+// GMRES on the next step's tangent with the factors of this one (the later Newton
+// iterations of reuse_factorization = true; within a step the tangent changes less).
+void BM_TangentSolveReusing(benchmark::State& state) {
+  Setup s = make(static_cast<int>(state.range(0)));
+  const Tangents t = tangents(s);
+  SparseSolver lu(SparseSolver::Kind::lu, "tangent");
+  const FactorReuse reuse;
+  lu.solve_reusing(t.now, t.rhs, reuse);  // factorises t.now
+  const long k0 = lu.num_krylov_iterations(), f0 = lu.num_factorizations();
+  long solves = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(lu.solve_reusing(t.next, t.rhs, reuse));
+    ++solves;
+  }
+  state.counters["dofs"] = s.problem->num_unknowns();
+  state.counters["gmres_products"] = solves ? double(lu.num_krylov_iterations() - k0) / solves : 0.0;
+  state.counters["factorizations"] = solves ? double(lu.num_factorizations() - f0) / solves : 0.0;
 }
 
 void BM_HhtStep(benchmark::State& state) {
   Setup s = make(static_cast<int>(state.range(0)));
   long iterations = 0, steps = 0;
   const long faults0 = minor_faults();
+  const long f0 = s.problem->tangent_solver().num_factorizations(),
+             k0 = s.problem->tangent_solver().num_krylov_iterations();
   for (auto _ : state) {
     const StepReport r = s.hht->solve_step(s.dt);
     s.hht->undo();  // every repetition redoes the same step
@@ -115,6 +160,10 @@ void BM_HhtStep(benchmark::State& state) {
   state.counters["triangles"] = s.model->num_elements();
   state.counters["newton_iterations"] = per_step;
   state.counters["page_faults_per_step"] = steps ? double(minor_faults() - faults0) / steps : 0.0;
+  state.counters["factorizations_per_step"] =
+      steps ? double(s.problem->tangent_solver().num_factorizations() - f0) / steps : 0.0;
+  state.counters["gmres_products_per_step"] =
+      steps ? double(s.problem->tangent_solver().num_krylov_iterations() - k0) / steps : 0.0;
   // Per Newton iteration (one evaluation with tangents + one solve; a step also
   // does one more evaluation, counted in): CPU time per step / iterations.
   state.counters["per_iteration"] = benchmark::Counter(
@@ -128,4 +177,5 @@ void BM_HhtStep(benchmark::State& state) {
 
 BENCHMARK(BM_Evaluate)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TangentSolve)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TangentSolveReusing)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HhtStep)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);

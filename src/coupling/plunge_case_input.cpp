@@ -83,6 +83,7 @@ PlungeInput read_plunge_input(const CaseFile& c, const structure::ShellModel& mo
                        in.ramp_periods, periods - in.fit_periods));
   in.hht = structure::read_hht_options(c, "shell", model);
   in.dynamics.inertia = structure::read_inertia_options(c);
+  in.dynamics.reuse_factorization = structure::read_factor_reuse(c, "shell");
   in.dynamics.frame = structure::MotionFrame::moving;
   in.measure.relative = c.real("coupling.relative_tolerance");
   in.measure.absolute = c.real("coupling.absolute_tolerance");

@@ -271,6 +271,7 @@ DynamicCaseSummary run_dynamic_case(const CaseFile& c, io::OutputDir& out, bool 
   const HhtOptions ho = read_hht_options(c, "time", model);
   ShellDynamicsOptions so;
   so.inertia = read_inertia_options(c);
+  so.reuse_factorization = read_factor_reuse(c, "time");
   so.frame = c.string("inertia.frame") == "absolute" ? MotionFrame::absolute : MotionFrame::moving;
   LoadSet loads(model);
   add_dead_case_loads(c, model, loads, "in shell_dynamic", "the dynamic tangent");

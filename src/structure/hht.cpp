@@ -168,6 +168,7 @@ bool HhtIntegrator::advance(const DynamicState& from, double h, const VecX* q_gu
   const double motion_scale =
       std::max({h * from.v.lpNorm<Eigen::Infinity>(), h * h * from.a.lpNorm<Eigen::Infinity>(), 1e-300});
   bool small_increment = false;
+  problem_.start_newton_solve();
   for (iterations = 0;; ++iterations) {
     // Newmark updates from the step increment d (Newmark 1959; seed §3.3):
     // a = (d − h v_n − h²(½ − β) a_n)/(βh²), v = v_n + h[(1 − γ) a_n + γ a].

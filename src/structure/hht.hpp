@@ -72,6 +72,10 @@ class DynamicProblem {
   /// Solves A x = b (A the dynamic tangent). Default: Eigen::SparseLU; throws
   /// NumericalError when A is singular. Override to use another solver.
   virtual VecX solve(const SparseMatrix& a, const VecX& b);
+  /// Called when a Newton solve of a step (or substep) begins, before its first
+  /// solve(): a problem that keeps something across its solves (a factorisation)
+  /// starts afresh here, so that every step depends only on its own inputs.
+  virtual void start_newton_solve() {}
 };
 
 /// A state of the integrated system.

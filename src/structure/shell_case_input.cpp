@@ -88,6 +88,16 @@ void declare_hht_keys(CaseSchema& s, const std::string& table) {
                  "N", std::nullopt))
       .positive();
   s.add(integer_key(t + ".max_iterations", "Newton iterations per step", 30)).range(1, 10000);
+  s.add(string_key(t + ".linear_solver",
+                   "dynamic tangent solves: reuse = factorise at each step's first Newton iteration and "
+                   "solve the later ones by GMRES with those factors (factorising again when GMRES needs "
+                   "more than 8 products); direct = factorise at every Newton iteration. Both give the "
+                   "same Newton iterations up to GMRES's 1e-12",
+                   "reuse", {"reuse", "direct"}));
+}
+
+bool read_factor_reuse(const CaseFile& c, const std::string& table) {
+  return c.string(table + ".linear_solver") == "reuse";
 }
 
 HhtOptions read_hht_options(const CaseFile& c, const std::string& table, const ShellModel& model) {

@@ -23,10 +23,13 @@ ShellModel build_shell_model(const CaseFile& c, bool need_support);
 InertiaOptions read_inertia_options(const CaseFile& c);
 
 /// HHT-α keys under `table` (shell_dynamic: "time"; fsi_plunge: "shell"): alpha,
-/// rayleigh_mass, rayleigh_stiffness, tolerance, absolute_tolerance, max_iterations.
+/// rayleigh_mass, rayleigh_stiffness, tolerance, absolute_tolerance, max_iterations,
+/// linear_solver.
 void declare_hht_keys(CaseSchema& schema, const std::string& table);
 /// Those keys; absolute_tolerance defaults to 10 ε E t h √N (h the longest element edge,
 /// N the free DOFs), about 25 times the round-off floor of the residual norm.
 HhtOptions read_hht_options(const CaseFile& c, const std::string& table, const ShellModel& model);
+/// `table`.linear_solver: true for "reuse" (ShellDynamicsOptions::reuse_factorization).
+bool read_factor_reuse(const CaseFile& c, const std::string& table);
 
 }  // namespace fsi::structure

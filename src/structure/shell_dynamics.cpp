@@ -77,6 +77,7 @@ ShellDynamics::ShellDynamics(ShellModel& model, std::shared_ptr<const BaseMotion
         "25-26) omits the centripetal and Coriolis terms of the rotating support frame, and the absolute "
         "frame cannot prescribe a rotation to check it against; use \"plunge\" or \"none\"");
   validate(options_.load_history, "shell dynamics: load history");
+  validate(options_.factor_reuse, "shell dynamics: factor reuse");
   f_ext_ = VecX::Zero(model_.num_equations());
   if (loads) {
     if (loads->has_follower())
@@ -341,6 +342,7 @@ std::vector<Vec3> ShellDynamics::absolute_velocities(const VecX& q, const VecX& 
 }
 
 VecX ShellDynamics::solve(const SparseMatrix& a, const VecX& b) {
+  if (options_.reuse_factorization) return solver_.solve_reusing(a, b, options_.factor_reuse);
   solver_.factorize(a);
   return solver_.solve(b);
 }

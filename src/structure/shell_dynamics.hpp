@@ -75,6 +75,12 @@ struct ShellDynamicsOptions {
   double drilling_inertia = 0.0;
   /// λ(t) of the LoadSet given to ShellDynamics (unused without loads).
   LoadHistory load_history;
+  /// Linear solves of the dynamic tangent. true: the first Newton iteration of each step
+  /// factorises its tangent and the later ones solve theirs by GMRES with those factors
+  /// (SparseSolver::solve_reusing; each step starts afresh, so redoing a step or
+  /// restarting from a checkpoint is exact); false: every Newton iteration factorises.
+  bool reuse_factorization = true;
+  FactorReuse factor_reuse;
 };
 
 class ShellDynamics final : public DynamicProblem {
@@ -91,8 +97,13 @@ class ShellDynamics final : public DynamicProblem {
   VecX difference(const VecX& q_new, const VecX& q_old, SparseMatrix* jacobian) const override;
   void evaluate(const VecX& q, const VecX& v, const VecX& a, double t, bool tangents,
                 DynamicEvaluation& out) override;
-  /// UMFPACK (SparseSolver), reusing the symbolic analysis while the pattern is unchanged.
+  /// UMFPACK (SparseSolver), reusing the symbolic analysis while the pattern is unchanged,
+  /// and within a step the numeric factorisation (options().reuse_factorization).
   VecX solve(const SparseMatrix& a, const VecX& b) override;
+  /// Drops the kept factorisation (a new step's Newton iteration begins).
+  void start_newton_solve() override { solver_.drop_factorization(); }
+  /// The tangent solver's counters (factorisations, GMRES products), for reports.
+  const SparseSolver& tangent_solver() const { return solver_; }
 
   /// Additional external nodal loads (e.g. the fluid's), per mesh node, in ABSOLUTE
   /// (inertial) axes: forces and (may be empty) moments. They are dead loads, held

@@ -6,6 +6,7 @@
 #include <Eigen/UmfPackSupport>
 #include <cmath>
 #include <limits>
+#include <unsupported/Eigen/IterativeSolvers>
 #include <vector>
 
 #include "core/error.hpp"
@@ -29,6 +30,32 @@ class CholmodWithRcond : public Eigen::CholmodSupernodalLLT<SparseSolver::Matrix
   double rcond() { return m_cholmodFactor ? cholmod_rcond(m_cholmodFactor, &cholmod()) : 0.0; }
 };
 
+/// The kept UMFPACK factors as a preconditioner for Eigen's GMRES (which calls
+/// compute() on the matrix it solves; the factors are of an earlier one, so nothing
+/// is done there).
+class KeptFactors {
+ public:
+  KeptFactors() = default;
+  explicit KeptFactors(const UmfPackWithInfo* lu) : lu_(lu) {}
+  template <typename M>
+  KeptFactors& analyzePattern(const M&) {
+    return *this;
+  }
+  template <typename M>
+  KeptFactors& factorize(const M&) {
+    return *this;
+  }
+  template <typename M>
+  KeptFactors& compute(const M&) {
+    return *this;
+  }
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const { return lu_->solve(b); }
+  Eigen::ComputationInfo info() const { return Eigen::Success; }
+
+ private:
+  const UmfPackWithInfo* lu_ = nullptr;
+};
+
 std::string hint(const std::string& context) {
   return fmt::format(
       "{}: the matrix is singular; the model is probably not constrained enough (a rigid-body "
@@ -39,6 +66,14 @@ std::string hint(const std::string& context) {
 }
 
 }  // namespace
+
+void validate(const FactorReuse& reuse, const std::string& where) {
+  if (reuse.max_iterations < 1 || reuse.max_iterations > 1000)
+    throw InputError(
+        fmt::format("{}: max_iterations = {} must lie in [1, 1000]", where, reuse.max_iterations));
+  if (!(reuse.tolerance > 0.0 && reuse.tolerance < 1.0))
+    throw InputError(fmt::format("{}: tolerance = {} must lie in (0, 1)", where, reuse.tolerance));
+}
 
 struct SparseSolver::Impl {
   UmfPackWithInfo lu;
@@ -86,6 +121,7 @@ void SparseSolver::factorize(const Matrix& a) {
     ++analyses_;
   }
 
+  ++factorizations_;
   if (kind_ == Kind::lu) {
     m.lu.factorize(a);
     rcond_ = m.lu.rcond();
@@ -121,6 +157,34 @@ Eigen::VectorXd SparseSolver::solve(const Eigen::VectorXd& b) const {
         "{}: solution is not finite (NaN or Inf); {}", context_,
         b.allFinite() ? "the matrix is numerically singular" : "the right-hand side is not finite"));
   return x;
+}
+
+Eigen::VectorXd SparseSolver::solve_reusing(const Matrix& a, const Eigen::VectorXd& b,
+                                            const FactorReuse& reuse) {
+  if (kind_ != Kind::lu) throw NumericalError(context_ + ": solve_reusing needs the LU (UMFPACK) solver");
+  validate(reuse, context_ + ": factor reuse");
+  Impl& m = *impl_;
+  // No iterative refinement: it would read the matrix of the factorisation, which the
+  // caller may have refilled since (GMRES does the refinement against the right one).
+  m.lu.umfpackControl()(UMFPACK_IRSTEP) = 0;
+  const bool same = factorized_ && m.rows == a.rows() && m.nnz == a.nonZeros() && a.isCompressed() &&
+                    std::equal(m.outer.begin(), m.outer.end(), a.outerIndexPtr()) &&
+                    std::equal(m.inner.begin(), m.inner.end(), a.innerIndexPtr());
+  if (same && b.size() == a.rows() && b.size() > 0) {
+    Eigen::GMRES<Matrix, KeptFactors> gmres;
+    gmres.preconditioner() = KeptFactors(&m.lu);
+    gmres.set_restart(reuse.max_iterations);
+    gmres.setMaxIterations(reuse.max_iterations);
+    gmres.setTolerance(reuse.tolerance);
+    gmres.compute(a);
+    Eigen::VectorXd x = gmres.solve(b);
+    krylov_iterations_ += gmres.iterations();
+    if (gmres.info() == Eigen::Success && x.allFinite()) return x;
+    log::debug("{}: GMRES with the kept factors reached {:.2e} in {} products; factorising", context_,
+               gmres.error(), gmres.iterations());
+  }
+  factorize(a);
+  return solve(b);
 }
 
 }  // namespace fsi::structure

@@ -22,6 +22,24 @@
 
 namespace fsi::structure {
 
+/// Reuse of an LU factorisation for a sequence of matrices of one pattern whose values
+/// change little (the Newton iterations of one time step): A x = b is solved by GMRES
+/// preconditioned with the kept factors of an earlier matrix A₀, and A is factorised
+/// only when GMRES does not converge quickly (see SparseSolver::solve_reusing).
+struct FactorReuse {
+  /// GMRES products allowed before A is factorised instead (≥ 1). Each costs one product
+  /// with A and one substitution with the kept factors, ~1/10 of a factorisation of the
+  /// Heathcote plate's tangent; past ~8 the factorisation is the cheaper way.
+  int max_iterations = 8;
+  /// GMRES stops at ‖A₀⁻¹(b − A x)‖ ≤ tolerance ‖A₀⁻¹ b‖ (left-preconditioned residual).
+  /// 1e-12: ~10⁴ ε, so a Newton correction is the direct one to well below the Newton
+  /// tolerance (relative 1e-10 of the forces): the iteration counts stay those of exact
+  /// solves (test_shell_dynamics FactorReuseKeepsTheNewtonIterations).
+  double tolerance = 1e-12;
+};
+/// Throws InputError naming the field (`where`) and the allowed range.
+void validate(const FactorReuse& reuse, const std::string& where);
+
 class SparseSolver {
  public:
   using Matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
@@ -43,6 +61,24 @@ class SparseSolver {
   /// result is not finite.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
 
+  /// x = A⁻¹ b (Kind::lu only) reusing the kept factorisation: if one exists, of a
+  /// matrix of A's pattern, GMRES (Eigen's, restart = reuse.max_iterations) on A x = b
+  /// with those factors as left preconditioner; if there is none, the pattern changed,
+  /// or GMRES does not reach reuse.tolerance within reuse.max_iterations products, A is
+  /// factorised (it becomes the kept one) and x = A⁻¹ b directly. The first call on a
+  /// solver turns UMFPACK's iterative refinement off for it, so the kept factors never
+  /// read a matrix again: A may be refilled in place between calls. Throws like
+  /// factorize() and solve().
+  Eigen::VectorXd solve_reusing(const Matrix& a, const Eigen::VectorXd& b, const FactorReuse& reuse);
+  /// Forget the kept factorisation: the next solve_reusing() factorises (e.g. at the
+  /// start of each time step, so that a step depends only on its own inputs).
+  void drop_factorization() { factorized_ = false; }
+  /// Numerical factorisations done so far (factorize() and solve_reusing()).
+  long num_factorizations() const { return factorizations_; }
+  /// GMRES products of all solve_reusing() calls so far (those that ended in a
+  /// factorisation included).
+  long num_krylov_iterations() const { return krylov_iterations_; }
+
   /// Reciprocal condition estimate of the last factorisation: UMFPACK's
   /// min |u_ii| / max |u_ii|, CHOLMOD's (min L_ii / max L_ii)² (the same measure).
   double rcond() const { return rcond_; }
@@ -61,6 +97,8 @@ class SparseSolver {
   double rcond_ = 0.0;
   double min_rcond_ = 1e-14;
   int analyses_ = 0;
+  long factorizations_ = 0;
+  long krylov_iterations_ = 0;
   bool factorized_ = false;
 };
 

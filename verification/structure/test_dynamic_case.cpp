@@ -158,6 +158,53 @@ TEST(DynamicCase, RestartIsBitwiseEqualToUninterruptedRun) {
   EXPECT_THROW(run(other_dt, b, true), InputError);
 }
 
+// [time] linear_solver: "direct" (a factorisation per Newton iteration) and the default
+// "reuse" (GMRES with each step's first factorisation) give the same history up to
+// GMRES's 1e-12; an unknown solver is refused by name.
+TEST(DynamicCase, LinearSolverKeyKeepsTheHistory) {
+  std::vector<std::vector<double>> rows[2];
+  for (int direct = 0; direct < 2; ++direct) {
+    std::string s = text("0.2");
+    if (direct) s.replace(s.find("alpha = -0.1"), 12, "alpha = -0.1\nlinear_solver = \"direct\"");
+    const fs::path dir =
+        fs::temp_directory_path() / (direct ? "fsi_test_dynamic_direct" : "fsi_test_dynamic_reuse");
+    fs::remove_all(dir);
+    run(s, dir, false);
+    std::istringstream in(slurp(dir / "strip_history.csv"));
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      std::vector<double> v;
+      std::stringstream ls(line);
+      for (std::string cell; std::getline(ls, cell, ',');) v.push_back(std::stod(cell));
+      rows[direct].push_back(v);
+    }
+  }
+  ASSERT_EQ(rows[0].size(), rows[1].size());
+  ASSERT_GT(rows[0].size(), 10u);
+  double worst = 0.0;
+  for (std::size_t c = 0; c < rows[0][0].size(); ++c) {
+    double scale = 0.0, diff = 0.0;
+    for (std::size_t r = 0; r < rows[0].size(); ++r) {
+      scale = std::max(scale, std::abs(rows[0][r][c]));
+      diff = std::max(diff, std::abs(rows[0][r][c] - rows[1][r][c]));
+    }
+    if (scale > 0.0) worst = std::max(worst, diff / scale);
+  }
+  // Newton converges both to its tolerance (relative 1e-10 of the forces); the
+  // corrections differ by GMRES's 1e-12: the columns agree to ~1e-10 of their range.
+  EXPECT_TRUE(fsi::testing::report_at_most("shell_dynamic linear_solver reuse vs direct",
+                                           "max |Δ| / max |column| of the history", worst, 1e-8));
+  std::string bad = text("0.1");
+  bad.replace(bad.find("alpha = -0.1"), 12, "alpha = -0.1\nlinear_solver = \"lu\"");
+  try {
+    CaseFile::parse(bad, "strip.toml", dynamic_schema());
+    ADD_FAILURE() << "linear_solver = lu accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("time.linear_solver"), std::string::npos) << e.what();
+  }
+}
+
 namespace {
 
 // The ready case: Sze strip (L = 10, b = 1, h = 0.1, E = 1.2e6, ν = 0, ρ = 3.1314e-4),

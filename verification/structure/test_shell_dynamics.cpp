@@ -2,8 +2,9 @@
 // checked against answers it does not produce: rigid-body free flight
 // (invariance of the internal force, analytic kinetic energy, conservation of
 // momentum), the equivalence of the moving-frame (seed eqs. 24-26) and
-// absolute-frame formulations of a plunging cantilever, and a residual round-off
-// floor that does not depend on where the mesh lies.
+// absolute-frame formulations of a plunging cantilever, a residual round-off
+// floor that does not depend on where the mesh lies, and tangent solves by GMRES
+// with a step's first factorisation that leave Newton's iterations as they were.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -286,6 +287,7 @@ class GenericTangentShell final : public DynamicProblem {
     if (tangents) out.inertia_stiffness = SparseMatrix(p_.num_unknowns(), p_.num_unknowns());
   }
   VecX solve(const SparseMatrix& a, const VecX& b) override { return p_.solve(a, b); }
+  void start_newton_solve() override { p_.start_newton_solve(); }
 
  private:
   ShellDynamics& p_;
@@ -328,4 +330,111 @@ TEST(ShellDynamics, FixedPatternTangentEqualsSparseAlgebra) {
   EXPECT_GT(scale, 1e-4);
   EXPECT_TRUE(fsi::testing::report_at_most("HHT fixed-pattern tangent vs sparse algebra",
                                            "max |Δq| / max |q|", worst / scale, 1e-9));
+}
+
+namespace {
+
+struct ReuseRun {
+  std::vector<VecX> q;
+  std::vector<int> iterations;
+  long newton = 0, factorizations = 0, products = 0;
+  bool redo_exact = false;
+};
+
+// A cantilever plate (clamped at y = 0 or x = 0) plunging with amplitude z0 at f,
+// `steps` HHT steps of 1/(per_period f), with or without factor reuse.
+ReuseRun plunging_plate(bool reuse, double lx, double ly, int nx, int ny, const std::string& clamp, double z0,
+                        double f, int per_period, int steps) {
+  ShellModel model = plate_model(lx, ly, nx, ny, 7e10, 0.3, 0.001, 2700.0);
+  BoundaryCondition bc;
+  bc.group = clamp;
+  bc.type = BcType::clamped;
+  apply(bc, model);
+  model.finalize();
+  auto motion = std::make_shared<PlungeMotion>(z0, 2.0 * std::numbers::pi * f, 0.0, Vec3::UnitZ());
+  ShellDynamicsOptions so;
+  so.reuse_factorization = reuse;
+  ShellDynamics shell(model, motion, so);
+  HhtOptions ho;
+  ho.alpha = -0.1;
+  ho.absolute_tolerance = 100 * 2.2e-16 * 7e10 * 0.001 * 0.3;  // above the round-off floor
+  HhtIntegrator hht(shell, ho);
+  const VecX q0 = shell.reference_configuration(), v0 = VecX::Zero(shell.num_unknowns());
+  hht.initialize(0.0, q0, v0, shell.initial_acceleration(q0, v0, 0.0));
+  const long f0 = shell.tangent_solver().num_factorizations();
+  const double dt = 1.0 / (per_period * f);
+  ReuseRun r;
+  for (int k = 0; k < steps; ++k) {
+    r.iterations.push_back(hht.solve_step(dt).iterations);
+    r.newton += r.iterations.back();
+    if (k == steps - 1) {  // a redo of the step is exact: it starts afresh
+      const VecX first = hht.trial().q;
+      hht.undo();
+      hht.solve_step(dt);
+      r.redo_exact = (hht.trial().q - first).lpNorm<Eigen::Infinity>() == 0.0;
+    }
+    hht.commit();
+    r.q.push_back(hht.committed().q);
+  }
+  r.factorizations = shell.tangent_solver().num_factorizations() - f0;
+  r.products = shell.tangent_solver().num_krylov_iterations();
+  return r;
+}
+
+// max |Δq| / max |q| (translations) over the steps.
+double relative_difference(const ReuseRun& a, const ReuseRun& b, int nodes) {
+  double worst = 0, scale = 0;
+  for (std::size_t k = 0; k < a.q.size(); ++k) {
+    worst = std::max(worst, (a.q[k] - b.q[k]).lpNorm<Eigen::Infinity>());
+    scale = std::max(scale, a.q[k].head(3 * nodes).lpNorm<Eigen::Infinity>());
+  }
+  EXPECT_GT(scale, 1e-4);
+  return worst / scale;
+}
+
+}  // namespace
+
+// reuse_factorization (one factorisation per step, GMRES with it for the later Newton
+// iterations) against a factorisation at every Newton iteration: the same Newton
+// iterations and steps, on a plate of the Heathcote kind (0.1 × 0.3 m, 1 mm, plunging
+// 17.5 mm at 1.74 Hz = kG 1.82, 40 steps per period: the tangent moves little within a
+// step, one factorisation per step) and on a violently driven one (0.3 × 0.1 m, 1 cm at
+// 20 Hz, twice its first bending frequency, 20 steps per period: large rotations
+// within a step, where GMRES often misses its tolerance and the step factorises again).
+TEST(ShellDynamics, FactorReuseKeepsTheNewtonIterations) {
+  struct Case {
+    const char* name;
+    double lx, ly;
+    int nx, ny;
+    const char* clamp;
+    double z0, f;
+    int per_period, steps;
+    bool mild;
+  };
+  for (const Case& c : {Case{"Heathcote-like plate", 0.1, 0.3, 4, 12, "ymin", 0.0175, 1.74, 40, 30, true},
+                        Case{"violently driven plate", 0.3, 0.1, 12, 4, "xmin", 0.01, 20.0, 20, 25, false}}) {
+    SCOPED_TRACE(c.name);
+    const ReuseRun direct =
+        plunging_plate(false, c.lx, c.ly, c.nx, c.ny, c.clamp, c.z0, c.f, c.per_period, c.steps);
+    const ReuseRun reuse =
+        plunging_plate(true, c.lx, c.ly, c.nx, c.ny, c.clamp, c.z0, c.f, c.per_period, c.steps);
+    EXPECT_EQ(direct.iterations, reuse.iterations);
+    EXPECT_GT(direct.newton, 2 * c.steps);  // there are later iterations to reuse the factors in
+    EXPECT_EQ(direct.factorizations, direct.newton + direct.iterations.back());  // one per iteration
+    EXPECT_EQ(direct.products, 0);
+    EXPECT_GT(reuse.products, 0);
+    EXPECT_TRUE(reuse.redo_exact);
+    if (c.mild)
+      EXPECT_EQ(reuse.factorizations, c.steps + 1);  // one per step (and the redo)
+    else  // falling back costs GMRES products, never more factorisations than direct
+      EXPECT_TRUE(fsi::testing::report_at_most(
+          std::string("factor reuse: ") + c.name, "factorisations with reuse / without",
+          double(reuse.factorizations) / double(direct.factorizations), 1.0 - 1e-9));
+    const int nodes = (c.nx + 1) * (c.ny + 1);
+    // Corrections equal to GMRES's 1e-12 (relative): after Newton's tolerance the steps
+    // agree to ~1e-12 of the motion, as the two tangent assemblies above.
+    EXPECT_TRUE(fsi::testing::report_at_most(
+        std::string("HHT with factor reuse vs a factorisation per Newton iteration: ") + c.name,
+        "max |Δq| / max |q|", relative_difference(direct, reuse, nodes), 1e-9));
+  }
 }
