@@ -43,7 +43,7 @@ long minor_faults() {
 }
 
 // refine = 1, 2, 4: 936, 3744, 14976 triangles.
-Setup make(int refine) {
+Setup make(int refine, int steps_per_period = 40, bool reuse = true) {
   keep_freed_memory();  // as fsi's main() does
   io::PlateParams p;
   p.lx = 0.1;
@@ -60,7 +60,9 @@ Setup make(int refine) {
   s.model->finalize();
   const double f = 1.82 * 0.3 / (std::numbers::pi * 0.1);  // kG = 1.82, highly flexible plate
   auto motion = std::make_shared<PlungeMotion>(0.0175, 2 * std::numbers::pi * f, 0.0, Vec3::UnitZ());
-  s.problem = std::make_unique<ShellDynamics>(*s.model, motion);
+  ShellDynamicsOptions so;
+  so.reuse_factorization = reuse;
+  s.problem = std::make_unique<ShellDynamics>(*s.model, motion, so);
   HhtOptions o;
   // The shell_dynamic default: 10 ε E t h √N (dynamic_case.cpp), h the longest edge.
   const double h = std::hypot(p.lx / p.nx, p.ly / p.ny);
@@ -70,7 +72,7 @@ Setup make(int refine) {
   const VecX q0 = s.problem->reference_configuration();
   const VecX v0 = VecX::Zero(s.problem->num_unknowns());
   s.hht->initialize(0.0, q0, v0, s.problem->initial_acceleration(q0, v0, 0.0));
-  s.dt = 1.0 / (40 * f);
+  s.dt = 1.0 / (steps_per_period * f);
   // Advance a few steps so that the benchmarked step starts from a moving state.
   for (int k = 0; k < 5; ++k) {
     s.hht->solve_step(s.dt);
@@ -91,24 +93,28 @@ void BM_Evaluate(benchmark::State& state) {
                          benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-// A dynamic-tangent-like matrix M/(βh²) + K at the committed state and at the
-// predictor of the next step (a state one step away: what the kept factors of a
-// step's first Newton iteration see at worst).
+// A dynamic-tangent-like matrix M/(βh²) + K at the two ends of one step's Newton
+// iteration: the predictor (q_n ⊕ (h v_n + ½h² a_n), v_n + h a_n, a_n), where the
+// first iteration factorises, and the converged state, the farthest a later
+// iteration's tangent gets from it.
 struct Tangents {
   SparseMatrix now, next;
   VecX rhs;
 };
 Tangents tangents(Setup& s) {
-  const DynamicState& c = s.hht->committed();
+  const DynamicState c = s.hht->committed();
   const double h = s.dt, be = s.hht->beta();
   DynamicEvaluation ev;
   Tangents t;
-  s.problem->evaluate(c.q, c.v, c.a, c.time + s.dt, true, ev);
+  const VecX qp = s.problem->retract(c.q, h * c.v + 0.5 * h * h * c.a);
+  s.problem->evaluate(qp, c.v + h * c.a, c.a, c.time + h, true, ev);
   t.now = SparseMatrix((1.0 / (be * h * h)) * ev.mass) + ev.stiffness;
   t.rhs = ev.static_residual;
-  const VecX q1 = s.problem->retract(c.q, h * c.v + 0.5 * h * h * c.a);
-  s.problem->evaluate(q1, c.v, c.a, c.time + 2 * s.dt, true, ev);
+  s.hht->solve_step(h);
+  const DynamicState& e = s.hht->trial();
+  s.problem->evaluate(e.q, e.v, e.a, e.time, true, ev);
   t.next = SparseMatrix((1.0 / (be * h * h)) * ev.mass) + ev.stiffness;
+  s.hht->undo();
   return t;
 }
 
@@ -125,8 +131,8 @@ void BM_TangentSolve(benchmark::State& state) {
   state.counters["dofs"] = s.problem->num_unknowns();
 }
 
-// GMRES on the next step's tangent with the factors of this one (the later Newton
-// iterations of reuse_factorization = true; within a step the tangent changes less).
+// GMRES on the converged state's tangent with the factors of the predictor's (the
+// later Newton iterations of reuse_factorization = true).
 void BM_TangentSolveReusing(benchmark::State& state) {
   Setup s = make(static_cast<int>(state.range(0)));
   const Tangents t = tangents(s);
@@ -144,8 +150,8 @@ void BM_TangentSolveReusing(benchmark::State& state) {
   state.counters["factorizations"] = solves ? double(lu.num_factorizations() - f0) / solves : 0.0;
 }
 
-void BM_HhtStep(benchmark::State& state) {
-  Setup s = make(static_cast<int>(state.range(0)));
+void hht_step(benchmark::State& state, int refine, int steps_per_period, bool reuse = true) {
+  Setup s = make(refine, steps_per_period, reuse);
   long iterations = 0, steps = 0;
   const long faults0 = minor_faults();
   const long f0 = s.problem->tangent_solver().num_factorizations(),
@@ -173,9 +179,26 @@ void BM_HhtStep(benchmark::State& state) {
                          benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// Arg: refinement; 40 steps per period (the coupled cases' default: 3 Newton iterations).
+void BM_HhtStep(benchmark::State& state) {
+  hht_step(state, static_cast<int>(state.range(0)), 40);
+}
+// Arg: steps per period, 20 or 10 (5 Newton iterations each at the default tolerance:
+// the tangent moves more within a step); the 936-triangle plate.
+void BM_HhtStepLarge(benchmark::State& state) {
+  hht_step(state, 1, static_cast<int>(state.range(0)));
+}
+// The same steps (Arg: steps per period) with a factorisation at every Newton
+// iteration ([time] linear_solver = "direct"): what the reuse saves.
+void BM_HhtStepDirect(benchmark::State& state) {
+  hht_step(state, 1, static_cast<int>(state.range(0)), false);
+}
+
 }  // namespace
 
 BENCHMARK(BM_Evaluate)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TangentSolve)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_TangentSolveReusing)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_HhtStep)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HhtStepLarge)->Arg(20)->Arg(10)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HhtStepDirect)->Arg(40)->Arg(20)->Arg(10)->Unit(benchmark::kMillisecond);

@@ -91,7 +91,7 @@ void declare_hht_keys(CaseSchema& s, const std::string& table) {
   s.add(string_key(t + ".linear_solver",
                    "dynamic tangent solves: reuse = factorise at each step's first Newton iteration and "
                    "solve the later ones by GMRES with those factors (factorising again when GMRES needs "
-                   "more than 8 products); direct = factorise at every Newton iteration. Both give the "
+                   "more than 12 products); direct = factorise at every Newton iteration. Both give the "
                    "same Newton iterations up to GMRES's 1e-12",
                    "reuse", {"reuse", "direct"}));
 }

@@ -28,9 +28,11 @@ namespace fsi::structure {
 /// only when GMRES does not converge quickly (see SparseSolver::solve_reusing).
 struct FactorReuse {
   /// GMRES products allowed before A is factorised instead (≥ 1). Each costs one product
-  /// with A and one substitution with the kept factors, ~1/10 of a factorisation of the
-  /// Heathcote plate's tangent; past ~8 the factorisation is the cheaper way.
-  int max_iterations = 8;
+  /// with A and one substitution with the kept factors, ~1/14 of a factorisation of the
+  /// Heathcote plate's tangent (0.5 against 7.3 ms): 12 stays below the break-even, and
+  /// lets the 5-iteration steps of 20 steps per period keep one factorisation
+  /// (bench_shell_dynamics BM_HhtStep; 8 needed 3 there).
+  int max_iterations = 12;
   /// GMRES stops at ‖A₀⁻¹(b − A x)‖ ≤ tolerance ‖A₀⁻¹ b‖ (left-preconditioned residual).
   /// 1e-12: ~10⁴ ε, so a Newton correction is the direct one to well below the Newton
   /// tolerance (relative 1e-10 of the forces): the iteration counts stay those of exact
