@@ -46,8 +46,10 @@ struct KrylovOptions {
   /// newton_krylov only (read by the dual-time solver, not by solve_gmres): store the
   /// ADI preconditioner's line factors in single precision (AdiSolver::FactorPrecision):
   /// ≈ 0.9 kB per cell less, the same Newton iteration up to a different preconditioner
-  /// rounding (the Krylov iterates change, not what Newton converges to).
-  bool single_precision_factors = false;
+  /// rounding (the Krylov iterates change, not what Newton converges to). The default
+  /// since 2026-12-25 (seed wing: 48 → 38 s per step on 2 threads, README); false keeps
+  /// them in double.
+  bool single_precision_factors = true;
 };
 
 /// Throws InputError naming the field and the allowed range.

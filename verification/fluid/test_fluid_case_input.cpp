@@ -124,7 +124,7 @@ rounding_floor = 3.5
 pseudo_time_length = 0.25
 krylov_right_preconditioned = false
 krylov_frozen_ur = false
-preconditioner_single_precision = true
+preconditioner_single_precision = false
 min_iterations = 2
 relative_to_step_start = true
 extrapolated_start = true
@@ -139,7 +139,7 @@ extrapolated_start = true
   EXPECT_EQ(o.pseudo_time_length, 0.25);
   EXPECT_FALSE(o.krylov.right_preconditioned);
   EXPECT_FALSE(o.frozen_jacobian_ur);
-  EXPECT_TRUE(o.krylov.single_precision_factors);
+  EXPECT_FALSE(o.krylov.single_precision_factors);
   EXPECT_EQ(o.min_inner, 2);
   EXPECT_TRUE(o.relative_to_step_start);
   EXPECT_TRUE(o.extrapolated_start);
@@ -153,12 +153,13 @@ extrapolated_start = true
   EXPECT_TRUE(od.frozen_jacobian_ur);
   EXPECT_EQ(od.min_inner, 0);
   EXPECT_FALSE(od.extrapolated_start);
-  EXPECT_FALSE(od.krylov.single_precision_factors);  // double factors unless asked for
+  EXPECT_TRUE(od.krylov.single_precision_factors);  // float factors unless asked for double
+  EXPECT_TRUE(DualTimeOptions{}.krylov.single_precision_factors);
   // The case's memory estimate counts the Newton-Krylov storage of its own keys: 12
-  // vectors, float factors (c) against the ADI default (d): 3 work fields, 3 x 75 floats,
+  // vectors, double factors (c) against the ADI default (d): 3 work fields, 3 x 75 doubles,
   // (12 + 1 + 12) x 5 doubles per cell more.
   EXPECT_EQ(fluid_case_bytes_per_cell(c, true) - fluid_case_bytes_per_cell(d, true),
-            3u * 40u + 3u * 75u * 4u + 25u * 40u);
+            3u * 40u + 3u * 75u * 8u + 25u * 40u);
   EXPECT_EQ(fluid_case_bytes_per_cell(d, true), fluid_case_bytes_per_cell(true, true));  // viscous, adi
   // min_iterations above max_iterations is named on input
   const auto bad = fsi::CaseFile::parse(std::string("[case]\ntype = \"any\"\n") + kCylinder +
