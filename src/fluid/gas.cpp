@@ -8,40 +8,15 @@
 
 namespace fsi::fluid {
 
-void check_primitive(const Vec5& q, const char* where) {
-  if (!q.allFinite() || !(q[kP] > 0.0) || !(q[kT] > 0.0)) {
-    throw NumericalError(
-        fmt::format("{}: invalid primitive state (p, u, v, w, T) = ({}, {}, {}, {}, {}); "
-                    "need finite values with p > 0 and T > 0",
-                    where, q[0], q[1], q[2], q[3], q[4]));
-  }
-}
-
-double density(const Vec5& q, const IdealGas& gas) {
-  return q[kP] / (gas.gas_constant * q[kT]);
-}
-
-double sound_speed(const Vec5& q, const IdealGas& gas) {
-  return std::sqrt(gas.gamma * gas.gas_constant * q[kT]);
-}
-
-double total_enthalpy(const Vec5& q, const IdealGas& gas) {
-  return gas.cp() * q[kT] + 0.5 * velocity(q).squaredNorm();
+void throw_invalid_primitive(const Vec5& q, const char* where) {
+  throw NumericalError(
+      fmt::format("{}: invalid primitive state (p, u, v, w, T) = ({}, {}, {}, {}, {}); "
+                  "need finite values with p > 0 and T > 0",
+                  where, q[0], q[1], q[2], q[3], q[4]));
 }
 
 double mach_number(const Vec5& q, const IdealGas& gas) {
   return velocity(q).norm() / sound_speed(q, gas);
-}
-
-// seed eq. 2: W = (ρ, ρu, ρv, ρw, ρE), ρE = p/(γ − 1) + ρ|u|²/2.
-Vec5 conservative_from_primitive(const Vec5& q, const IdealGas& gas) {
-  check_primitive(q, "conservative_from_primitive");
-  const double rho = density(q, gas);
-  Vec5 w;
-  w[0] = rho;
-  w.segment<3>(1) = rho * velocity(q);
-  w[4] = rho * (gas.cv() * q[kT] + 0.5 * velocity(q).squaredNorm());
-  return w;
 }
 
 Vec5 primitive_from_conservative(const Vec5& w, const IdealGas& gas) {

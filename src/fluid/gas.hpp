@@ -12,6 +12,7 @@
 // uses the absolute velocity.
 
 #include <Eigen/Core>
+#include <cmath>
 
 #include "core/types.hpp"
 
@@ -36,20 +37,48 @@ struct IdealGas {
   double conductivity() const { return viscosity * cp() / prandtl; }
 };
 
+/// The NumericalError of check_primitive (out of line: the check itself is inline).
+[[noreturn]] void throw_invalid_primitive(const Vec5& q, const char* where);
+
+// The state algebra below is inline: the residual calls it several times per face from
+// other translation units (roe, preconditioner, viscous), where an out-of-line call
+// cost ~5 % of a residual evaluation in perf (issue 9).
+
 /// Throws NumericalError unless all entries are finite and p > 0, T > 0.
 /// `where` names the caller in the message.
-void check_primitive(const Vec5& q, const char* where);
+inline void check_primitive(const Vec5& q, const char* where) {
+  if (!q.allFinite() || !(q[kP] > 0.0) || !(q[kT] > 0.0)) [[unlikely]]
+    throw_invalid_primitive(q, where);
+}
 
-double density(const Vec5& q, const IdealGas& gas);         ///< ρ = p/(RT)
-double sound_speed(const Vec5& q, const IdealGas& gas);     ///< c = √(γRT)
-double total_enthalpy(const Vec5& q, const IdealGas& gas);  ///< H = c_p T + |u|²/2
-double mach_number(const Vec5& q, const IdealGas& gas);     ///< |u|/c
 inline Vec3 velocity(const Vec5& q) {
   return q.segment<3>(kU);
 }
+/// ρ = p/(RT)
+inline double density(const Vec5& q, const IdealGas& gas) {
+  return q[kP] / (gas.gas_constant * q[kT]);
+}
+/// c = √(γRT)
+inline double sound_speed(const Vec5& q, const IdealGas& gas) {
+  return std::sqrt(gas.gamma * gas.gas_constant * q[kT]);
+}
+/// H = c_p T + |u|²/2
+inline double total_enthalpy(const Vec5& q, const IdealGas& gas) {
+  return gas.cp() * q[kT] + 0.5 * velocity(q).squaredNorm();
+}
+double mach_number(const Vec5& q, const IdealGas& gas);  ///< |u|/c
 
-/// W(Q), seed eq. 2. Throws NumericalError for non-positive p, T or NaN.
-Vec5 conservative_from_primitive(const Vec5& q, const IdealGas& gas);
+/// W(Q), seed eq. 2: W = (ρ, ρu, ρv, ρw, ρE), ρE = p/(γ − 1) + ρ|u|²/2. Throws
+/// NumericalError for non-positive p, T or NaN.
+inline Vec5 conservative_from_primitive(const Vec5& q, const IdealGas& gas) {
+  check_primitive(q, "conservative_from_primitive");
+  const double rho = density(q, gas);
+  Vec5 w;
+  w[0] = rho;
+  w.segment<3>(1) = rho * velocity(q);
+  w[4] = rho * (gas.cv() * q[kT] + 0.5 * velocity(q).squaredNorm());
+  return w;
+}
 /// Q(W), inverse of the above. Throws NumericalError if ρ ≤ 0, p ≤ 0 or NaN.
 Vec5 primitive_from_conservative(const Vec5& w, const IdealGas& gas);
 
