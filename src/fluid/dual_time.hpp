@@ -261,6 +261,7 @@ class DualTimeSolver {
   std::vector<Field> dtau_;           // local pseudo-time steps
   std::vector<Field> vw_n_, vw_nm1_;  // V^n W^n and V^{n−1} W^{n−1} per cell
   FlowField qp_, rp_, dq_;  // newton_krylov and rounding_floor work: perturbed state, its R*, ADI output
+  GmresWorkspace gmres_;    // newton_krylov: GMRES's basis, kept between Newton steps
   StateSource state_source_;
   bool geometry_moved_ = false;         // the grid has moved at some step (metrics-derived data to refresh)
   int backtracks_ = 0;                  // halvings of the current Newton update

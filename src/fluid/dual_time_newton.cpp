@@ -160,11 +160,11 @@ int DualTimeSolver::newton_krylov_update(double time_coefficient, double ur_floo
       coarse.add_to(unweighted, out);
     };
     b.array() *= w.array();
-    kr = solve_gmres(n, weighted_jacobian, weighted_precondition, b, y, options_.krylov);
+    kr = solve_gmres(n, weighted_jacobian, weighted_precondition, b, y, options_.krylov, &gmres_);
     if (!y.allFinite()) throw NumericalError("GMRES produced a non-finite Newton update");
     unpack_real_cells(grid_, y, dq_);
   } else {
-    kr = solve_gmres(n, apply, scaled_precondition, b, y, options_.krylov);
+    kr = solve_gmres(n, apply, scaled_precondition, b, y, options_.krylov, &gmres_);
     if (!y.allFinite()) throw NumericalError("GMRES produced a non-finite Newton update");
     unpack_real_cells(grid_, unscale(y), dq_);
   }

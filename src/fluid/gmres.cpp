@@ -116,14 +116,20 @@ void KrylovBasis::combine(int k, const Eigen::VectorXd& y, KrylovVector& out) co
 }
 
 KrylovReport solve_gmres(Eigen::Index n, const LinearAction& apply, const LinearAction& precondition,
-                         const KrylovVector& b, KrylovVector& x, const KrylovOptions& options) {
+                         const KrylovVector& b, KrylovVector& x, const KrylovOptions& options,
+                         GmresWorkspace* workspace) {
   validate(options);
   if (b.size() != n || x.size() != n)
     throw InputError(
         fmt::format("krylov: vector sizes {} and {} differ from the operator's {}", b.size(), x.size(), n));
   const bool right = options.right_preconditioned;
   KrylovReport rep;
-  KrylovVector r(n), t(n), w(n);
+  GmresWorkspace local;
+  GmresWorkspace& ws = workspace ? *workspace : local;
+  ws.r.resize(n);
+  ws.t.resize(n);
+  ws.w.resize(n);
+  KrylovVector &r = ws.r, &t = ws.t, &w = ws.w;
   // r = the solve's residual of the current x: b − A x (right) or P⁻¹(b − A x) (left);
   // no product for x = 0.
   const auto residual = [&] {
@@ -154,7 +160,11 @@ KrylovReport solve_gmres(Eigen::Index n, const LinearAction& apply, const Linear
     return rep;
   }
   const int m = std::min(options.restart, options.max_iterations);
-  KrylovBasis basis(n, m + 1);
+  if (!ws.basis || ws.basis->size() != n || ws.basis->capacity() != m + 1) {
+    ws.basis.reset();  // free the old one before the new one is allocated
+    ws.basis.emplace(n, m + 1);
+  }
+  KrylovBasis& basis = *ws.basis;
   Eigen::MatrixXd hess(m + 1, m);
   Eigen::VectorXd g(m + 1), cs(m), sn(m), h;
   double beta = parallel_norm(r);

@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 
 #include <functional>
+#include <optional>
 
 namespace fsi::fluid {
 
@@ -69,9 +70,12 @@ struct KrylovReport {
 /// not throw (report failure by filling y with non-finite values, which ends the solve as
 /// not converged and leaves x at its last finite update). KrylovReport::relative_error is
 /// ‖P⁻¹(b − Ax)‖/‖P⁻¹b‖ (left) or ‖b − Ax‖/‖b − Ax₀‖ (right), from the least-squares
-/// recurrence (equal to the directly computed residual up to rounding).
+/// recurrence (equal to the directly computed residual up to rounding). `workspace` (may
+/// be null: local storage) keeps the basis and work vectors between calls.
+struct GmresWorkspace;
 KrylovReport solve_gmres(Eigen::Index n, const LinearAction& apply, const LinearAction& precondition,
-                         const KrylovVector& b, KrylovVector& x, const KrylovOptions& options);
+                         const KrylovVector& b, KrylovVector& x, const KrylovOptions& options,
+                         GmresWorkspace* workspace = nullptr);
 
 /// An orthonormal basis v₀ … v_{capacity−1} of vectors of n entries, with the passes over
 /// it in fixed row chunks shared out over the OpenMP threads (one thread below ~32k rows).
@@ -94,6 +98,16 @@ class KrylovBasis {
   void project(int k, const KrylovVector& w, Eigen::VectorXd& h) const;
   void subtract(int k, const Eigen::VectorXd& h, KrylovVector& w) const;
   Eigen::MatrixXd v_;
+};
+
+/// solve_gmres's storage for a caller that solves again and again (a Newton loop): the
+/// basis of m + 1 vectors and three work vectors, resized only when n or m change. A
+/// fresh basis per call is (m + 1) n doubles — above glibc's mmap threshold on the wing
+/// grids (41 MB coarse, 327 MB seed), so it was mapped and faulted in anew at every
+/// Newton step (2.3 million page faults in 4 seed steps). Contents are not kept.
+struct GmresWorkspace {
+  std::optional<KrylovBasis> basis;
+  KrylovVector r, t, w;
 };
 
 /// ‖w‖₂ with the same chunks and chunk-order reduction as KrylovBasis.

@@ -337,3 +337,29 @@ TEST(Gmres, NonFiniteOperatorEndsTheSolveUnconvergedAndLeavesX) {
     EXPECT_EQ((x - start).norm(), 0.0) << right;
   }
 }
+
+// A kept GmresWorkspace changes nothing but the allocations: solves through one workspace
+// (restarted, of two sizes in turn) equal the solves with local storage bit for bit, and
+// the basis is reallocated only when n or the restart length change.
+TEST(Gmres, KeptWorkspaceGivesTheLocalStorageSolutionsBitForBit) {
+  GmresWorkspace ws;
+  for (const int n : {150, 150, 90, 150}) {
+    const auto a = convection_diffusion(n, 2.0);
+    const KrylovVector b = KrylovVector::LinSpaced(n, 1.0, 2.0);
+    const KrylovVector inv_diag = a.diagonal().cwiseInverse();
+    const auto apply = [&](const KrylovVector& v, KrylovVector& y) { y = a * v; };
+    const auto precondition = [&](const KrylovVector& v, KrylovVector& y) { y = inv_diag.cwiseProduct(v); };
+    KrylovOptions o;
+    o.restart = 10;  // restarted: the kept r, t, w carry over between cycles
+    o.max_iterations = 60;
+    o.tolerance = 1e-10;
+    KrylovVector x_local = KrylovVector::Zero(n), x_kept = KrylovVector::Zero(n);
+    const KrylovReport local = solve_gmres(n, apply, precondition, b, x_local, o);
+    const KrylovReport kept = solve_gmres(n, apply, precondition, b, x_kept, o, &ws);
+    EXPECT_EQ(local.iterations, kept.iterations) << n;
+    EXPECT_EQ((x_local - x_kept).lpNorm<Eigen::Infinity>(), 0.0) << n;
+    ASSERT_TRUE(ws.basis.has_value());
+    EXPECT_EQ(ws.basis->size(), n);
+    EXPECT_EQ(ws.basis->capacity(), o.restart + 1);
+  }
+}
