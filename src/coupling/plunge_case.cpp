@@ -23,6 +23,7 @@
 #include "coupling/shell_participant.hpp"
 #include "coupling/timed_participant.hpp"
 #include "fluid/dual_time.hpp"
+#include "fluid/dual_time_checkpoint.hpp"
 #include "fluid/fluid_case.hpp"
 #include "fluid/fluid_case_input.hpp"
 #include "fluid/surface_pressure.hpp"
@@ -212,7 +213,17 @@ PlungeRunSummary run_one(const CaseFile& c, const PlungeInput& in, const PlungeP
     shape.interface = 6 * model.num_nodes();
     shape.columns = kHistoryColumns.size();
     shape.last_step = p.steps;
-    resume = read_plunge_checkpoint(ck_file, fp, grid, fs, shape);
+    try {
+      resume = read_plunge_checkpoint(ck_file, fp, grid, fs, shape);
+    } catch (const io::CheckpointError& e) {
+      if (e.kind() != io::CheckpointError::Kind::other_case || !fo.krylov.single_precision_factors ||
+          fo.inner_solver != fluid::InnerSolver::newton_krylov)
+        throw;
+      fluid::DualTimeOptions od = fo;
+      od.krylov.single_precision_factors = false;
+      fluid::explain_factor_precision_mismatch(e, ck_file, "fsi_plunge",
+                                               plunge_fingerprint(c, in, p, model, grid, od));
+    }
   }
   fluid::Residual residual(grid, fs.gas, in.spatial);
   fluid::DualTimeSolver solver(grid, residual, bcs, fluid::FlowField(grid, fs.primitive), fo);

@@ -197,7 +197,8 @@ std::uint64_t plunge_fingerprint(const CaseFile& c, const PlungeInput& in, const
         fo.min_inner, static_cast<int>(fo.extrapolated_start)})
     h.integer(x);
   // Hashed only when on, so that the checkpoints written before the key existed still match.
-  if (fo.krylov.single_precision_factors) h.text("preconditioner_single_precision");
+  if (fo.inner_solver == fluid::InnerSolver::newton_krylov && fo.krylov.single_precision_factors)
+    h.text("preconditioner_single_precision");
   for (const auto& blk : grid.blocks()) {
     h.integer(blk.ni());
     h.integer(blk.nj());

@@ -61,4 +61,22 @@ DualTimeState get_dual_time_state(io::CheckpointReader& r, const MultiblockGrid&
   return s;
 }
 
+void explain_factor_precision_mismatch(const io::CheckpointError& refused, const std::filesystem::path& file,
+                                       std::string_view case_type,
+                                       std::uint64_t fingerprint_with_double_factors) {
+  bool double_factors = false;
+  try {
+    const io::CheckpointReader r(file, case_type, fingerprint_with_double_factors);
+    double_factors = true;
+  } catch (const io::CheckpointError&) {
+  }
+  if (!double_factors) throw refused;
+  throw io::CheckpointError(
+      io::CheckpointError::Kind::other_case,
+      fmt::format(
+          "{} — it was written with the ADI preconditioner's factors in double precision (the default "
+          "before 2026-12-25): set [inner] preconditioner_single_precision = false to continue it",
+          refused.what()));
+}
+
 }  // namespace fsi::fluid

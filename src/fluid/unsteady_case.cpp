@@ -222,8 +222,10 @@ std::uint64_t fingerprint(const CaseFile& c, const MultiblockGrid& grid, const F
                    o.krylov.tolerance, o.rounding_floor, o.pseudo_time_length, o.krylov.coarse_correction);
   s += fmt::format("{}|{}|{}|{}|{}|", o.line_search, o.krylov.right_preconditioned, o.frozen_jacobian_ur,
                    o.min_inner, o.extrapolated_start);
-  // Appended only when on, so that the checkpoints written before the key existed still match.
-  if (o.krylov.single_precision_factors) s += "preconditioner_single_precision|";
+  // Appended only when on (and used: newton_krylov), so that the checkpoints written before the key
+  // existed still match.
+  if (o.inner_solver == InnerSolver::newton_krylov && o.krylov.single_precision_factors)
+    s += "preconditioner_single_precision|";
   s += motion + fmt::format("|{}", c.real("initial.lift_velocity"));
   std::uint64_t h = io::fnv1a64({reinterpret_cast<const unsigned char*>(s.data()), s.size()});
   for (const auto& blk : grid.blocks()) {
@@ -306,7 +308,19 @@ UnsteadyCaseSummary run_fluid_unsteady_case(const CaseFile& c, io::OutputDir& ou
   const std::uint64_t fp = fingerprint(c, grid, conditions, o, motion.fingerprint);
   const auto ck_file = out.dir() / (name + ".checkpoint");
   std::optional<Resume> resume;
-  if (restart) resume = read_checkpoint(ck_file, fp, grid, fs);
+  if (restart) {
+    try {
+      resume = read_checkpoint(ck_file, fp, grid, fs);
+    } catch (const io::CheckpointError& e) {
+      if (e.kind() != io::CheckpointError::Kind::other_case || !o.krylov.single_precision_factors ||
+          o.inner_solver != InnerSolver::newton_krylov)
+        throw;
+      DualTimeOptions od = o;
+      od.krylov.single_precision_factors = false;
+      explain_factor_precision_mismatch(e, ck_file, kCaseType,
+                                        fingerprint(c, grid, conditions, od, motion.fingerprint));
+    }
+  }
   const bool write_vtk = c.boolean("output.vtk");
   const long vtk_every = c.integer("output.vtk_every"), ck_every = c.integer("output.checkpoint_every");
 

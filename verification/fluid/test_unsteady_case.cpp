@@ -168,6 +168,39 @@ TEST(UnsteadyCase, RestartIsBitForBitAndBadCheckpointsAreDistinct) {
   fs::remove_all(b);
 }
 
+// A newton_krylov checkpoint written with double-precision ADI factors (the default
+// before 2026-12-25) is refused by today's default, with the key to set named; with
+// the key set to false it continues.
+TEST(UnsteadyCase, DoubleFactorCheckpointIsNamedAndContinuesWithTheKeyOff) {
+  const fs::path d = fresh("factors");
+  const std::string nk = "[inner]\nsolver = \"newton_krylov\"\n";
+  const auto with = [&](int steps, const std::string& inner) {
+    std::string t = case_text(steps);
+    t.replace(t.find("[inner]\n"), 8, inner);
+    return t;
+  };
+  run(with(2, nk + "preconditioner_single_precision = false\n"), d);
+  try {
+    run(with(4, nk), d, true);
+    ADD_FAILURE() << "restart with other factors accepted";
+  } catch (const fsi::io::CheckpointError& e) {
+    EXPECT_EQ(e.kind(), fsi::io::CheckpointError::Kind::other_case);
+    EXPECT_NE(std::string(e.what()).find("preconditioner_single_precision = false"), std::string::npos)
+        << e.what();
+  }
+  // Another case altogether gets no such hint.
+  try {
+    std::string other = with(4, nk);
+    other.replace(other.find("mach = 0.1"), 10, "mach = 0.2");
+    run(other, d, true);
+    ADD_FAILURE() << "restart of another case accepted";
+  } catch (const fsi::io::CheckpointError& e) {
+    EXPECT_EQ(std::string(e.what()).find("preconditioner_single_precision"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(run(with(4, nk + "preconditioner_single_precision = false\n"), d, true).steps, 4);
+  fs::remove_all(d);
+}
+
 TEST(UnsteadyCase, BadInputIsNamedAndWritesNothing) {
   const auto input_message = [](const std::string& text) {
     const fs::path d = fresh("bad");
