@@ -227,18 +227,16 @@ void Residual::face_fluxes(int b, int d, const Field& q, Field& flux) const {
           const double ur = face_reference_velocity(b, c - s, c);
           Vec5 f = roe_flux(st.left, st.right, area, ur, gas_, options_.roe, face_speed(b, d, c));
           if (visc) {
-            AuxiliaryStencil a;
-            a.left = cell_q(q, c - s);
-            a.right = cell_q(q, c);
-            a.left_t1 = {cell_q(q, c - s - s1), cell_q(q, c - s + s1)};
-            a.right_t1 = {cell_q(q, c - s1), cell_q(q, c + s1)};
-            a.left_t2 = {cell_q(q, c - s - s2), cell_q(q, c - s + s2)};
-            a.right_t2 = {cell_q(q, c - s2), cell_q(q, c + s2)};
-            const auto phi = auxiliary_cell_face_values(a);
-            const double* w = weights + c * kWeights;
-            Grad5 g = Grad5::Zero();
-            for (int fc = 0; fc < 6; ++fc) g += phi[fc] * Eigen::Map<const Eigen::RowVector3d>(w + 3 * fc);
-            f -= viscous_flux(0.5 * (a.left + a.right), g, area, gas_);
+            const AuxiliaryStencilView a{q.cell(c - s),
+                                         q.cell(c),
+                                         {q.cell(c - s - s1), q.cell(c - s + s1)},
+                                         {q.cell(c - s1), q.cell(c + s1)},
+                                         {q.cell(c - s - s2), q.cell(c - s + s2)},
+                                         {q.cell(c - s2), q.cell(c + s2)}};
+            const Eigen::Matrix<double, 4, 3> g =
+                auxiliary_cell_velocity_temperature_gradient(a, weights + c * kWeights);
+            const Vec3 u = 0.5 * (cell_q(q, c - s).segment<3>(kU) + cell_q(q, c).segment<3>(kU));
+            f -= viscous_flux(u, g.topRows<3>(), g.row(3).transpose(), area, gas_);
           }
           out = f;
         }

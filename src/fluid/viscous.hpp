@@ -69,6 +69,46 @@ struct AuxiliaryStencil {
 /// Face values of the auxiliary cell (see the header comment).
 std::array<Vec5, 6> auxiliary_cell_face_values(const AuxiliaryStencil& stencil);
 
+/// The same ten cells by pointer (each to the 5 values of a cell's Q), for the residual's
+/// face loop, which reads them in place instead of copying them into an AuxiliaryStencil.
+struct AuxiliaryStencilView {
+  const double* left;
+  const double* right;
+  std::array<const double*, 2> left_t1, right_t1, left_t2, right_t2;
+};
+
+/// Rows u, v, w, T of Σ_f φ_f w_fᵀ, φ_f the auxiliary cell's face values
+/// (auxiliary_cell_face_values) and w_f = weights[3f … 3f+2] per face (f in the order
+/// d−, d+, t1−, t1+, t2−, t2+): the face gradient of the velocity and the temperature,
+/// G(i, j) = ∂(u, v, w, T)_i/∂x_j, which is all the viscous flux needs. Equal to those rows
+/// of the Grad5 sum over auxiliary_cell_face_values up to rounding (test_viscous); it
+/// forms neither the face values nor the pressure row, and it keeps the 4 × 3 sum in
+/// registers (the 5 × 3 Grad5 sum was spilled with overlapping stores: a store-forwarding
+/// stall per term, a third of the residual's face loop in perf on the wing).
+inline Eigen::Matrix<double, 4, 3> auxiliary_cell_velocity_temperature_gradient(
+    const AuxiliaryStencilView& st, const double* weights) {
+  using V4 = Eigen::Vector4d;
+  const auto ut = [](const double* q) { return Eigen::Map<const V4>(q + kU); };  // (u, v, w, T): kU … kT
+  const V4 l = ut(st.left), r = ut(st.right);
+  const V4 lr = l + r;
+  const std::array<V4, 6> phi{l,
+                              r,
+                              0.25 * (lr + ut(st.left_t1[0]) + ut(st.right_t1[0])),
+                              0.25 * (lr + ut(st.left_t1[1]) + ut(st.right_t1[1])),
+                              0.25 * (lr + ut(st.left_t2[0]) + ut(st.right_t2[0])),
+                              0.25 * (lr + ut(st.left_t2[1]) + ut(st.right_t2[1]))};
+  V4 gx = V4::Zero(), gy = V4::Zero(), gz = V4::Zero();
+  for (std::size_t f = 0; f < 6; ++f) {
+    const double* w = weights + 3 * f;
+    gx += w[0] * phi[f];
+    gy += w[1] * phi[f];
+    gz += w[2] * phi[f];
+  }
+  Eigen::Matrix<double, 4, 3> g;
+  g << gx, gy, gz;
+  return g;
+}
+
 /// Gradient theorem: ∇φ ≈ (1/V) Σ_f φ_f S_f.
 Grad5 green_gauss_gradient(const std::array<Vec3, 6>& face_areas, const std::array<Vec5, 6>& face_values,
                            double volume);

@@ -174,6 +174,52 @@ TEST(Viscous, AuxiliaryCellGradientIsCentralDifferenceOnUniformGrid) {
                                    "max |error| h", (gl - cd).cwiseAbs().maxCoeff() * h, 20 * kEps));
 }
 
+TEST(Viscous, VelocityTemperatureGradientByViewEqualsTheGrad5Path) {
+  // The residual's in-place form (pointers to the ten cells, weights w_f = M⁻¹S_f with
+  // M = Σ_f S_f x̄_fᵀ as Residual::build_gradient_weights stores them) against
+  // green_gauss_gradient_linear_exact (an LU solve of the same M on the assembled face
+  // values): rows u, v, w, T, on randomly distorted auxiliary cells with random cell values.
+  std::mt19937 gen(54);
+  std::uniform_real_distribution<double> r(-1.0, 1.0);
+  const double h = 0.1;
+  double worst = 0.0;
+  for (int trial = 0; trial < 50; ++trial) {
+    Vec3 jitter[3][2][2];
+    for (auto& a : jitter)
+      for (auto& b : a)
+        for (auto& c : b) c = 0.25 * h * Vec3(r(gen), r(gen), r(gen));
+    auto node = [&](int i, int j, int k) -> Vec3 { return Vec3(i * h, j * h, k * h) + jitter[i][j][k]; };
+    Vec5 val[2][3][3];
+    for (auto& a : val)
+      for (auto& b : a)
+        for (auto& c : b) c = Vec5::NullaryExpr([&] { return r(gen); });
+    auto cell = [&](int i, int j, int k) { return val[i][j + 1][k + 1]; };
+    const HexahedronGeometry aux = aux_geometry_x(node, 0, 0, 0);
+    const AuxiliaryStencil st = stencil_x(cell, 0, 0, 0);
+    const Grad5 ref = green_gauss_gradient_linear_exact(aux, auxiliary_cell_face_values(st));
+    Mat3 m = Mat3::Zero();
+    for (int f = 0; f < 6; ++f) m += aux.face_areas[f] * aux.face_centres[f].transpose();
+    const Mat3 minv = m.inverse();
+    double w[18];
+    for (int f = 0; f < 6; ++f) {
+      const Vec3 v = minv * aux.face_areas[f];
+      for (int c = 0; c < 3; ++c) w[3 * f + c] = v[c];
+    }
+    const AuxiliaryStencilView view{st.left.data(),
+                                    st.right.data(),
+                                    {st.left_t1[0].data(), st.left_t1[1].data()},
+                                    {st.right_t1[0].data(), st.right_t1[1].data()},
+                                    {st.left_t2[0].data(), st.left_t2[1].data()},
+                                    {st.right_t2[0].data(), st.right_t2[1].data()}};
+    const Eigen::Matrix<double, 4, 3> g = auxiliary_cell_velocity_temperature_gradient(view, w);
+    worst = std::max(worst, (g - ref.bottomRows<4>()).cwiseAbs().maxCoeff() * h);
+  }
+  // O(1) values over O(h) distances, summed in another order and through an explicit
+  // inverse instead of LU: a few ulps of 1/h (measured 4), 40 allows M's conditioning.
+  EXPECT_TRUE(fsi::testing::report_at_most("viscous: in-place u, T gradient = Grad5 path (distorted cells)",
+                                           "max |error| h", worst, 40 * kEps));
+}
+
 TEST(Viscous, ExactForLinearFieldsOnDistortedHexahedra) {
   std::mt19937 gen(53);
   std::uniform_real_distribution<double> r(-1.0, 1.0);
