@@ -133,6 +133,52 @@ TEST(Roe, ConsistencyOnUniformStates) {
   EXPECT_TRUE(fsi::testing::report_at_most("roe: F(q, q) = F(q).S", "max rel. error", worst, 10 * kEps));
 }
 
+TEST(Roe, FusedFluxEqualsTheCompositionOfItsParts) {
+  // roe_flux computes everything in one pass; here the same flux is composed from the
+  // public helpers in their matrix forms: q̂ by face_average, U_r by
+  // face_reference_velocity, ΔQ̃ = (∂W/∂Q)⁻¹ΔW by an LU solve of conservative_jacobian,
+  // Γ|Γ⁻¹A| by preconditioned_dissipation_matrix, F_L, F_R by inviscid_flux. Both
+  // averages, with and without preconditioning and the entropy fix, moving faces, Mach
+  // 0.001 to 0.8, O(10 %) jumps.
+  std::mt19937 g(77);
+  std::uniform_real_distribution<double> r(-1.0, 1.0);
+  double worst = 0.0;
+  for (const double m : kMachs)
+    for (const FaceAverage avg : {FaceAverage::roe, FaceAverage::arithmetic})
+      for (const bool pre : {true, false})
+        for (int trial = 0; trial < 20; ++trial) {
+          const FreeStream fs = stream(m);
+          const Vec5 ql = perturbed(g, fs.primitive, 0.1), qr = perturbed(g, ql, 0.1);
+          const Vec3 s(0.3 + 0.1 * r(g), -0.2 + 0.1 * r(g), 0.4 + 0.1 * r(g));
+          const double ur = (0.5 + 0.5 * std::abs(r(g))) * std::max(velocity(ql).norm(), 1e-5);
+          const double wf = 0.3 * r(g) * velocity(ql).norm();
+          RoeOptions o;
+          o.average = avg;
+          o.precondition = pre;
+          o.entropy_fraction = trial % 2 == 0 ? 0.0 : 0.2;
+          const Vec5 qf = face_average(ql, qr, fs.gas, avg);
+          const double urf = face_reference_velocity(qf, ur, fs.gas, o);
+          const Vec5 dw = conservative_from_primitive(qr, fs.gas) - conservative_from_primitive(ql, fs.gas);
+          const Vec5 jump = conservative_jacobian(qf, fs.gas).fullPivLu().solve(dw);
+          const Mat5 d =
+              preconditioned_dissipation_matrix(qf, s.normalized(), urf, fs.gas, o.entropy_fraction, wf);
+          const Vec5 ref = 0.5 * (inviscid_flux(ql, s, fs.gas, wf) + inviscid_flux(qr, s, fs.gas, wf)) -
+                           0.5 * s.norm() * d * jump;
+          const Vec5 f = roe_flux(ql, qr, s, ur, fs.gas, o, wf);
+          // relative to the flux scale and to the conditioning 1 + p/(ρ|u|²) = 1 + 1/(γM²)
+          // of the low-Mach algebra (∂W/∂Q mixes p ~ 1/(γM²) with ρ|u|² ~ 1)
+          const double cond = 1.0 + 1.0 / (fs.gas.gamma * m * m);
+          worst = std::max(worst,
+                           ((f - ref).array() / flux_scale(ql, s, fs.gas).array()).abs().maxCoeff() / cond);
+        }
+  // Same algebra in another order of operations, and an LU solve for ΔQ̃ whose rounding
+  // grows with the condition number (measured: 1.5e-11 of the flux scale at M 0.001,
+  // 2.8e-13 at M 0.01, i.e. 1/M²): rounding, 0.44 ε times the conditioning at most here;
+  // 4 ε leaves a factor 20 — an error in a term would be of the size of that term.
+  EXPECT_TRUE(fsi::testing::report_at_most("roe: fused flux = composition of its parts",
+                                           "max rel. error / (1 + 1/(gamma M^2))", worst, 4 * kEps));
+}
+
 TEST(Roe, UnpreconditionedLimitIsRoesConservativeFlux) {
   std::mt19937 g(32);
   double worst = 0.0, worst_fix = 0.0;
