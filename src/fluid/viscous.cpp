@@ -16,14 +16,8 @@ Mat3 viscous_stress(const Mat3& g, double mu) {
 }
 
 // seed eq. 2: F_v·S = (0, τ·S, (τ u + k∇T)·S).
-Vec5 viscous_flux(const Vec3& u, const Mat3& grad_u, const Vec3& grad_t, const Vec3& s, const IdealGas& gas) {
-  const Vec3 ts = viscous_stress(grad_u, gas.viscosity) * s;
-  Vec5 f;
-  f[0] = 0.0;
-  f.segment<3>(1) = ts;
-  f[4] = u.dot(ts) + gas.conductivity() * grad_t.dot(s);
-  if (!f.allFinite()) throw NumericalError("viscous_flux: non-finite flux");
-  return f;
+void throw_non_finite_viscous_flux() {
+  throw NumericalError("viscous_flux: non-finite flux");
 }
 
 Vec5 viscous_flux(const Vec5& q, const Grad5& g, const Vec3& s, const IdealGas& gas) {

@@ -33,8 +33,23 @@ using Grad5 = Eigen::Matrix<double, 5, 3>;  ///< G(k, j) = ∂Q_k/∂x_j
 /// τ = μ(∇u + ∇uᵀ − ⅔(∇·u)I), grad_u(i, j) = ∂u_i/∂x_j (seed eq. 2; Stokes).
 Mat3 viscous_stress(const Mat3& grad_u, double viscosity);
 
-/// F_v·S = (0, τS, u·τS + k∇T·S), seed eq. 2. `u` the face velocity.
-Vec5 viscous_flux(const Vec3& u, const Mat3& grad_u, const Vec3& grad_t, const Vec3& s, const IdealGas& gas);
+/// The NumericalError of viscous_flux for a non-finite flux (out of line).
+[[noreturn]] void throw_non_finite_viscous_flux();
+
+/// F_v·S = (0, τS, u·τS + k∇T·S), seed eq. 2. `u` the face velocity. Inline, with τS
+/// formed directly as μ(GS + GᵀS − ⅔ tr(G) S) (the residual calls it once per face and
+/// product; test_viscous checks it against τ written out component by component).
+inline Vec5 viscous_flux(const Vec3& u, const Mat3& grad_u, const Vec3& grad_t, const Vec3& s,
+                         const IdealGas& gas) {
+  const Vec3 ts = gas.viscosity * (grad_u * s + grad_u.transpose() * s - ((2.0 / 3.0) * grad_u.trace()) * s);
+  Vec5 f;
+  f[0] = 0.0;
+  f.segment<3>(1) = ts;
+  f[4] = u.dot(ts) + gas.conductivity() * grad_t.dot(s);
+  if (!f.allFinite()) [[unlikely]]
+    throw_non_finite_viscous_flux();
+  return f;
+}
 /// Same, from a gradient of Q (rows u, v, w, T used) and a face state q.
 Vec5 viscous_flux(const Vec5& q_face, const Grad5& grad_q, const Vec3& s, const IdealGas& gas);
 
