@@ -5,15 +5,21 @@
 // Weiss-Smith preconditioning, MUSCL/van Albada, far field on every face, a
 // smooth perturbation of the free stream (so that no limiter branch is trivial).
 // Arguments: {n, threads}; omp_set_num_threads(threads) is called in the benchmark.
+// The *Blocks variants take {n, blocks, threads}: the same box as blocks³ blocks of
+// (n/blocks)³ cells joined by interfaces (64³ as 4³ blocks of 16³ = 4096 cells, below
+// parallel_worthwhile's 16,384: the threads share the blocks, for_each_block).
 // Counter bytes_per_cell: heap bytes in use (glibc mallinfo2, mmapped blocks
 // included) held by the grid, the solution, the residual and time-step fields and
 // the residual/ADI objects, divided by the real cells.
 #include <benchmark/benchmark.h>
+#include <fmt/format.h>
 #include <malloc.h>
 #include <omp.h>
 
+#include <array>
 #include <cmath>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "fluid/adi.hpp"
@@ -33,6 +39,44 @@ std::size_t heap_in_use() {
   return m.uordblks + m.hblkhd;
 }
 
+// The box of `spec` (n³ cells) as m³ blocks of (n/m)³ cells joined by interfaces, far
+// field outside (m must divide n).
+std::unique_ptr<MultiblockGrid> split_box(const BoxSpec& spec, int m) {
+  const auto x = box_nodes(spec);
+  const int n = spec.ni, nb = n / m;
+  auto g = std::make_unique<MultiblockGrid>();
+  auto id = [m](int bi, int bj, int bk) { return bi + m * (bj + m * bk); };
+  for (int bk = 0; bk < m; ++bk)
+    for (int bj = 0; bj < m; ++bj)
+      for (int bi = 0; bi < m; ++bi) {
+        std::vector<Vec3> nodes;
+        for (int k = 0; k <= nb; ++k)
+          for (int j = 0; j <= nb; ++j)
+            for (int i = 0; i <= nb; ++i)
+              nodes.push_back(x[static_cast<std::size_t>(
+                  (bi * nb + i) + (n + 1) * ((bj * nb + j) + (n + 1) * (bk * nb + k)))]);
+        g->add_block(StructuredBlock(fmt::format("b{}", id(bi, bj, bk)), nb, nb, nb, nodes));
+      }
+  for (int bk = 0; bk < m; ++bk)
+    for (int bj = 0; bj < m; ++bj)
+      for (int bi = 0; bi < m; ++bi) {
+        const std::array<int, 3> at{bi, bj, bk};
+        for (int d = 0; d < 3; ++d) {
+          std::array<int, 3> up = at;
+          up[static_cast<std::size_t>(d)] += 1;
+          if (up[static_cast<std::size_t>(d)] < m)
+            g->connect(id(bi, bj, bk), make_face(d, true), {}, id(up[0], up[1], up[2]), make_face(d, false),
+                       {}, "cut");
+          if (at[static_cast<std::size_t>(d)] == 0)
+            g->add_boundary(id(bi, bj, bk), make_face(d, false), "farfield");
+          if (at[static_cast<std::size_t>(d)] == m - 1)
+            g->add_boundary(id(bi, bj, bk), make_face(d, true), "farfield");
+        }
+      }
+  g->finalize();
+  return g;
+}
+
 struct Problem {
   std::unique_ptr<MultiblockGrid> grid;
   FreeStream fs;
@@ -44,7 +88,7 @@ struct Problem {
   std::size_t bytes = 0;
   double cells = 0.0;
 
-  explicit Problem(int n) {
+  explicit Problem(int n, int blocks = 1) {
     const std::size_t heap0 = heap_in_use();
     FlowConditions fc;
     fc.mach = 0.1;
@@ -53,7 +97,7 @@ struct Problem {
     BoxSpec b;
     b.ni = b.nj = b.nk = n;
     b.distortion = 0.05;  // curvilinear cells: metrics are not trivially uniform
-    grid = std::make_unique<MultiblockGrid>(cartesian_box(b));
+    grid = blocks == 1 ? std::make_unique<MultiblockGrid>(cartesian_box(b)) : split_box(b, blocks);
     bcs = std::make_unique<BoundaryConditions>(*grid, fs);
     SpatialOptions so;
     so.set_preconditioning(true);
@@ -77,21 +121,21 @@ struct Problem {
   }
 };
 
-// One problem per size, built once (64³ takes seconds to set up).
-Problem& problem(int n) {
-  static std::vector<std::pair<int, std::unique_ptr<Problem>>> cache;
-  for (auto& [size, p] : cache)
-    if (size == n) return *p;
-  cache.emplace_back(n, std::make_unique<Problem>(n));
+// One problem per size and block count, built once (64³ takes seconds to set up).
+Problem& problem(int n, int blocks = 1) {
+  static std::vector<std::pair<std::pair<int, int>, std::unique_ptr<Problem>>> cache;
+  for (auto& [key, p] : cache)
+    if (key == std::pair{n, blocks}) return *p;
+  cache.emplace_back(std::pair{n, blocks}, std::make_unique<Problem>(n, blocks));
   return *cache.back().second;
 }
 
-void set_counters(benchmark::State& state, const Problem& p) {
+void set_counters(benchmark::State& state, const Problem& p, int threads_arg = 1) {
   state.counters["per_cell"] = benchmark::Counter(
       p.cells, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["cells"] = p.cells;
   state.counters["bytes_per_cell"] = static_cast<double>(p.bytes) / p.cells;
-  state.counters["threads"] = static_cast<double>(state.range(1));
+  state.counters["threads"] = static_cast<double>(state.range(threads_arg));
 }
 
 void BM_Residual(benchmark::State& state) {
@@ -137,6 +181,36 @@ void BM_PseudoTimeIteration(benchmark::State& state) {
   set_counters(state, p);
 }
 
+// The multi-block box: residual and ADI update (as BM_Residual, BM_AdiStep).
+void BM_ResidualBlocks(benchmark::State& state) {
+  Problem& p = problem(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  omp_set_num_threads(static_cast<int>(state.range(2)));
+  for (auto _ : state) {
+    p.residual->evaluate(p.q, p.r);
+    benchmark::ClobberMemory();
+  }
+  set_counters(state, p, 2);
+}
+
+void BM_AdiStepBlocks(benchmark::State& state) {
+  Problem& p = problem(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  omp_set_num_threads(static_cast<int>(state.range(2)));
+  const FlowField q0 = p.q;
+  for (auto _ : state) {
+    p.adi->step(p.q, p.r, p.dt);
+    benchmark::ClobberMemory();
+    state.PauseTiming();
+    p.q = q0;
+    state.ResumeTiming();
+  }
+  set_counters(state, p, 2);
+}
+
+void block_sizes(benchmark::internal::Benchmark* b) {
+  for (int t : {1, 2}) b->Args({64, 4, t});  // 64 blocks of 4096 cells
+  b->ArgNames({"n", "blocks", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(1.0);
+}
+
 void sizes(benchmark::internal::Benchmark* b) {
   for (int n : {64, 74})  // 262 144 and 405 224 cells
     for (int t : {1, 2}) b->Args({n, t});
@@ -148,3 +222,5 @@ void sizes(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_Residual)->Apply(sizes);
 BENCHMARK(BM_AdiStep)->Apply(sizes);
 BENCHMARK(BM_PseudoTimeIteration)->Apply(sizes);
+BENCHMARK(BM_ResidualBlocks)->Apply(block_sizes);
+BENCHMARK(BM_AdiStepBlocks)->Apply(block_sizes);

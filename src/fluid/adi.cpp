@@ -42,7 +42,7 @@ void AdiSolver::step(FlowField& q, const FlowField& r, const std::vector<Field>&
                      double ur_floor) {
   sweep(q, r, dt, time_coefficient, ur_floor);
   const auto& grid = residual_.grid();
-  for (int b = 0; b < grid.block_count(); ++b) {
+  for_each_block(grid, [&](int b) {
     const auto& lay = grid.block(b).layout();
     const auto n = lay.counts();
     const Field& xb = x_[static_cast<std::size_t>(b)];
@@ -62,7 +62,7 @@ void AdiSolver::step(FlowField& q, const FlowField& r, const std::vector<Field>&
           if (dq[kT] < -0.5 * qc[kT]) scale = std::min(scale, -0.5 * qc[kT] / dq[kT]);
           qc += scale * dq;
         }
-  }
+  });
 }
 
 AdiSolver::LineWork::LineWork(int n)
@@ -223,7 +223,8 @@ void AdiSolver::for_each_line(const BlockLayout& lay, int d, Body&& body) const 
 void AdiSolver::sweep(const FlowField& q, const FlowField& r, const std::vector<Field>& dt,
                       double time_coefficient, double ur_floor) {
   const auto& grid = residual_.grid();
-  for (int b = 0; b < grid.block_count(); ++b) {
+  // blocks are independent within a sweep (interfaces lagged): small ones side by side
+  for_each_block(grid, [&](int b) {
     const auto& lay = grid.block(b).layout();
     build_diagonal(b, q, dt, time_coefficient, ur_floor);
     Field& xb = x_[static_cast<std::size_t>(b)];
@@ -237,7 +238,7 @@ void AdiSolver::sweep(const FlowField& q, const FlowField& r, const std::vector<
         solve_block_tridiagonal(w.lower, w.diag, w.upper, w.rhs);
         scatter_line(w.rhs, c0, lay.stride(d), lay.n(d), xb);
       });
-  }
+  });
 }
 
 void AdiSolver::factor(const FlowField& q, const std::vector<Field>& dt, double time_coefficient,
@@ -247,7 +248,7 @@ void AdiSolver::factor(const FlowField& q, const std::vector<Field>& dt, double 
   auto factor_into = [&](auto& store) {
     using Row = typename std::remove_reference_t<decltype(store)>::value_type::value_type::value_type;
     store.resize(blocks);
-    for (int b = 0; b < grid.block_count(); ++b) {
+    for_each_block(grid, [&](int b) {
       const auto& lay = grid.block(b).layout();
       build_diagonal(b, q, dt, time_coefficient, ur_floor);
       for (int d = 0; d < 3; ++d) {
@@ -260,7 +261,7 @@ void AdiSolver::factor(const FlowField& q, const std::vector<Field>& dt, double 
               std::span<Row>(rows).subspan(line_offset(lay, d, b1, b2), static_cast<std::size_t>(lay.n(d))));
         });
       }
-    }
+    });
   };
   // The other precision's factors are freed; this one's storage is reused (no
   // reallocation per Newton step).
@@ -278,7 +279,7 @@ void AdiSolver::apply_factored(const FlowField& r, FlowField& dq) {
   const auto blocks = static_cast<std::size_t>(grid.block_count());
   auto apply_with = [&](const auto& store) {
     using Row = typename std::remove_reference_t<decltype(store)>::value_type::value_type::value_type;
-    for (int b = 0; b < grid.block_count(); ++b) {
+    for_each_block(grid, [&](int b) {
       const auto& lay = grid.block(b).layout();
       Field& xb = x_[static_cast<std::size_t>(b)];
       xb = r.block(b);  // X = −R (same layout: no reallocation)
@@ -300,7 +301,7 @@ void AdiSolver::apply_factored(const FlowField& r, FlowField& dq) {
         });
       }
       dq.block(b) = xb;
-    }
+    });
   };
   if (factors_.size() == blocks)
     apply_with(factors_);

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/parallel_errors.hpp"
 #include "fluid/gas.hpp"
 #include "fluid/multiblock_grid.hpp"
 
@@ -28,6 +29,31 @@ inline Eigen::Map<const Vec5> cell_q(const Field& f, std::ptrdiff_t c) {
 /// machine) exceeds the work, so small blocks run serially.
 inline bool parallel_worthwhile(const BlockLayout& layout) {
   return layout.cell_count() >= 16384;
+}
+
+/// body(b) for every block b of the grid, where the blocks are independent (each call
+/// writes only block b's data). Blocks large enough for their own OpenMP loops
+/// (parallel_worthwhile) run one after another, each with all threads inside its loops;
+/// the small ones are shared out among the threads (dynamic schedule), each running
+/// serially inside (its loops' `if (parallel_worthwhile)` is false), so that a grid of
+/// many small blocks runs in parallel too. The first exception of any call is rethrown
+/// here, after the others have finished.
+template <class Body>
+void for_each_block(const MultiblockGrid& grid, Body&& body) {
+  std::vector<int> small;
+  for (int b = 0; b < grid.block_count(); ++b) {
+    if (parallel_worthwhile(grid.block(b).layout()))
+      body(b);
+    else
+      small.push_back(b);
+  }
+  if (small.size() == 1) body(small.front());
+  if (small.size() <= 1) return;
+  ParallelErrors errors;
+  const auto count = static_cast<std::ptrdiff_t>(small.size());
+#pragma omp parallel for schedule(dynamic)
+  for (std::ptrdiff_t i = 0; i < count; ++i) errors.run([&] { body(small[static_cast<std::size_t>(i)]); });
+  errors.rethrow();
 }
 
 /// f(b, i, j, k, c) for every real cell c = (i, j, k) (linear index c) of every block b,

@@ -140,7 +140,7 @@ void Residual::clear_source() {
 }
 
 void Residual::update_reference_velocity(const FlowField& q) {
-  for (int b = 0; b < grid_.block_count(); ++b) {
+  for_each_block(grid_, [&](int b) {
     const auto& blk = grid_.block(b);
     const auto& lay = blk.layout();
     const Field& f = q.block(b);
@@ -182,7 +182,7 @@ void Residual::update_reference_velocity(const FlowField& q) {
           ur.cell(lay.index(hi) + s)[0] = ur.cell(lay.index(hi))[0];
         }
     }
-  }
+  });
 }
 
 double Residual::face_reference_velocity(int block, std::ptrdiff_t left, std::ptrdiff_t right) const {
@@ -246,7 +246,8 @@ void Residual::face_fluxes(int b, int d, const Field& q, Field& flux) const {
 
 void Residual::evaluate(const FlowField& q, FlowField& r) {
   if (!frozen_ur_) update_reference_velocity(q);
-  for (int b = 0; b < grid_.block_count(); ++b) {
+  // blocks are independent here (ghosts already filled): small ones run side by side
+  for_each_block(grid_, [&](int b) {
     const auto& blk = grid_.block(b);
     const auto& lay = blk.layout();
     auto& fl = flux_[static_cast<std::size_t>(b)];
@@ -265,7 +266,7 @@ void Residual::evaluate(const FlowField& q, FlowField& r) {
           if (src) sum -= cell_q(*src, c);
           cell_q(rb, c) = sum;
         }
-  }
+  });
 }
 
 ResidualNorms residual_norms(const MultiblockGrid& grid, const FlowField& r) {

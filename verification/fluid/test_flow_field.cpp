@@ -1,14 +1,21 @@
 // FlowField: construction fills every slot (ghosts included), set_from_function
 // evaluates at the cell centres of real cells only, and find_inadmissible names
 // the first real cell (block, i, j, k) whose state is not finite or has p ≤ 0 or
-// T ≤ 0, never a ghost cell.
+// T ≤ 0, never a ghost cell. for_each_block visits every block once, large blocks
+// serially and small ones shared among threads, and hands an exception to the caller.
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <vector>
 
 #include "fluid/flow_field.hpp"
 #include "fluid/grid_generators.hpp"
+#include "unsteady_test_support.hpp"
 
 using namespace fsi::fluid;
 
@@ -74,4 +81,39 @@ TEST(FlowField, FindInadmissibleNamesTheFirstRealCell) {
     EXPECT_EQ(loc->k, 0);
     EXPECT_EQ(loc->text(), "block '" + g.block(0).name() + "' (#0) cell (4, 2, 0)");
   }
+}
+
+// A box of 6 small blocks (8 x 24 x 24 = 4,608 cells each, below parallel_worthwhile)
+// and a single-block box of 40 x 24 x 24 (above it).
+TEST(FlowField, ForEachBlockVisitsEveryBlockOnceAndReturnsTheFirstError) {
+  BoxSpec s;
+  s.ni = 48;
+  s.nj = s.nk = 24;
+  const auto small = test::split_box(s, 6);
+  s.ni = 40;
+  const auto large = test::split_box(s, 1);
+  ASSERT_FALSE(parallel_worthwhile(small->block(0).layout()));
+  ASSERT_TRUE(parallel_worthwhile(large->block(0).layout()));
+  const int threads_before = omp_get_max_threads();
+  omp_set_num_threads(2);
+  for (const MultiblockGrid* g : {small.get(), large.get()}) {
+    std::vector<std::atomic<int>> visits(static_cast<std::size_t>(g->block_count()));
+    std::atomic<int> in_parallel{0};
+    for_each_block(*g, [&](int b) {
+      visits[static_cast<std::size_t>(b)] += 1;
+      if (omp_in_parallel()) in_parallel += 1;
+    });
+    for (int b = 0; b < g->block_count(); ++b)
+      EXPECT_EQ(visits[static_cast<std::size_t>(b)], 1) << "block " << b;
+    // the small blocks ran inside the shared region, the large block outside it (where its
+    // own loops take the threads)
+    EXPECT_EQ(in_parallel, g == small.get() ? g->block_count() : 0);
+  }
+  // An exception in one small block's call reaches the caller (not std::terminate).
+  EXPECT_THROW(for_each_block(*small,
+                              [](int b) {
+                                if (b == 3) throw std::runtime_error("block 3");
+                              }),
+               std::runtime_error);
+  omp_set_num_threads(threads_before);
 }
