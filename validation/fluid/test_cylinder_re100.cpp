@@ -1,27 +1,36 @@
 // Validation: laminar flow past a circular cylinder at Re = 100 (M = 0.1, Weiss-Smith
 // preconditioning, BDF2 dual time) on the cylinder O-grid (issue 10): Strouhal number,
 // mean drag and lift amplitude against published values (data/cylinder_re100.csv, with
-// sources), on two grids and two time steps. Label `long` (hours on 2 cores): it runs
-// cases/fluid/cylinder_re100.toml with the grid and time-step overrides below into
-// <build>/validation_out/cylinder_re100/<tag>/, and with FSI_WRITE_TABLES=1 writes the
-// table of validation/fluid/cylinder_re100.md.
+// sources), from three grids and two time steps. Label `long` (about 2.5 hours on one
+// core): it runs cases/fluid/cylinder_re100.toml with the grid and time-step overrides
+// below to t = 100 D/U into <build>/validation_out/cylinder_re100/<tag>/, and with
+// FSI_WRITE_TABLES=1 writes validation/fluid/cylinder_re100_table.md.
 //
 // Statistics over the last `kPeriods` full lift periods (validation/fluid/shedding_stats.py
-// computes the same from any loads CSV): St = D/(U T) from the mean interval T between
+// computes the same from any loads CSV): St = D/(U T) with T the mean interval between
 // upward zero crossings of C_L − mean(C_L) (linear interpolation); mean C_D over exactly
 // those periods; C_L amplitude (max − min)/2; and the change of the per-period mean C_D
 // between the last two periods (periodic state reached).
+//
+// The grid-converged values are Richardson extrapolations (Roache 1998, Verification and
+// Validation in Computational Science and Engineering, §5.4) of the three grids 64 x 48,
+// 96 x 64 and 128 x 96 at Δt = 0.05 with the observed order p of each quantity, solved from
+// (f₁ − f₂)/(f₂ − f₃) = (h₁ᵖ − h₂ᵖ)/(h₂ᵖ − h₃ᵖ), h ∝ 1/n_around (the radial spacing is refined
+// in the same ratio); the published values are compared with those, and the finest grid's
+// distance from them is its discretisation error.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/case_file.hpp"
@@ -135,44 +144,91 @@ std::pair<double, double> published(const std::string& quantity) {
   return {lo, hi};
 }
 
+// Observed order p of a monotonically converging sequence f1, f2, f3 on grids h1 > h2 > h3
+// (bisection on p in [0.2, 6]; NaN if the ratio is outside that range: no monotone convergence).
+double observed_order(double f1, double f2, double f3, double h1, double h2, double h3) {
+  const double ratio = (f1 - f2) / (f2 - f3);
+  const auto model = [&](double p) {
+    return (std::pow(h1, p) - std::pow(h2, p)) / (std::pow(h2, p) - std::pow(h3, p));
+  };
+  double lo = 0.2, hi = 6.0;
+  if (!(ratio > model(lo) && ratio < model(hi))) return std::nan("");
+  for (int it = 0; it < 100; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (model(mid) < ratio ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// f₃ + (f₃ − f₂) h₃ᵖ/(h₂ᵖ − h₃ᵖ): the grid-converged estimate from the two finest grids.
+double extrapolated(double f2, double f3, double h2, double h3, double p) {
+  return f3 + (f3 - f2) * std::pow(h3, p) / (std::pow(h2, p) - std::pow(h3, p));
+}
+
 }  // namespace
 
-TEST(CylinderRe100, SheddingAgainstPublishedValuesOnTwoGridsAndTwoTimeSteps) {
-  // t = 200 D/U: start-up (shedding from the asymmetric start by t ~ 60) and > 20 periods.
-  const std::vector<Config> configs = {{"coarse_dt10", 64, 48, 0.01, 0.1, 2000},
-                                       {"coarse_dt05", 64, 48, 0.01, 0.05, 4000},
-                                       {"medium_dt10", 128, 96, 0.005, 0.1, 2000},
-                                       {"medium_dt05", 128, 96, 0.005, 0.05, 4000}};
+TEST(CylinderRe100, SheddingAgainstPublishedValuesFromThreeGridsAndTwoTimeSteps) {
+  // t = 100 D/U: start-up (shedding from the asymmetric start by t ~ 35) and ~10 periods.
+  const std::vector<Config> configs = {{"g64_dt10", 64, 48, 0.01, 0.1, 1000},
+                                       {"g64_dt05", 64, 48, 0.01, 0.05, 2000},
+                                       {"g96_dt05", 96, 64, 0.0075, 0.05, 2000},
+                                       {"g128_dt10", 128, 96, 0.005, 0.1, 1000},
+                                       {"g128_dt05", 128, 96, 0.005, 0.05, 2000}};
   std::vector<Shedding> r;
   for (const auto& c : configs) r.push_back(run(c));
-  const Shedding& fine = r.back();
-  // Strouhal: the band 0.164-0.168 of Williamson's fit at Re 100 (the published fits and 2D computations span
-  // 0.164-0.1666, data file); with T resolved by 120 steps the time-step error of T is
-  // O(dt²) ~ 1e-4 relative.
-  EXPECT_TRUE(report_at_least("cylinder Re=100 St (medium, dt 0.05)", "St", fine.strouhal, 0.164));
-  EXPECT_TRUE(report_at_most("cylinder Re=100 St (medium, dt 0.05)", "St", fine.strouhal, 0.168));
-  // Mean drag and lift amplitude: within the published spread widened by 3% — the 2D
-  // computations in the data file differ by 2.5% (C_D) and 2% (C_L); 3% more is the
-  // allowance for the medium grid's discretisation error, whose size the coarse/medium
-  // differences below measure.
+  const Shedding &g1 = r[1], &g2 = r[2], &g3 = r[4];  // the grid sequence at dt 0.05
+  const double h1 = 1.0 / 64, h2 = 1.0 / 96, h3 = 1.0 / 128;
+  struct Estimate {
+    double order, value;
+  };
+  const auto estimate = [&](auto field) {
+    const double p = observed_order(field(g1), field(g2), field(g3), h1, h2, h3);
+    return Estimate{p, extrapolated(field(g2), field(g3), h2, h3, p)};
+  };
+  const Estimate st = estimate([](const Shedding& s) { return s.strouhal; });
+  const Estimate cd = estimate([](const Shedding& s) { return s.mean_drag; });
+  const Estimate cl = estimate([](const Shedding& s) { return s.lift_amplitude; });
+  // Monotone convergence at a plausible order: the scheme is second order in space where
+  // smooth; the limiter and the grid stretching may lower the observed order, so at least
+  // 0.5 (and not above 4: a larger value means the three grids are not in the asymptotic
+  // range and the extrapolation is not to be trusted). St and C_D; the C_L amplitude
+  // converged non-monotonically when last run (0.3176, 0.3222, 0.3205: the three grids
+  // within 1.5 % of each other), so it is compared extrapolated where it converges
+  // monotonically and on the finest grid where not.
+  for (const auto& [name, e] : {std::pair{"St", st}, std::pair{"C_D", cd}}) {
+    EXPECT_TRUE(
+        report_at_least(fmt::format("cylinder Re=100 observed order of {}", name), "p", e.order, 0.5));
+    EXPECT_TRUE(report_at_most(fmt::format("cylinder Re=100 observed order of {}", name), "p", e.order, 4.0));
+  }
+  // Strouhal: the band 0.164-0.168 of the published fits at Re 100 (data file: 0.1643-0.1666).
+  EXPECT_TRUE(report_at_least("cylinder Re=100 St (grid-converged, dt 0.05)", "St", st.value, 0.164));
+  EXPECT_TRUE(report_at_most("cylinder Re=100 St (grid-converged, dt 0.05)", "St", st.value, 0.168));
+  // Mean drag and lift amplitude: within the published spread widened by 3% (the 2D
+  // computations of the data file differ by 2.5% in C_D and 2% in C_L; 3% more for their
+  // own and this extrapolation's discretisation error).
   const auto [cd_lo, cd_hi] = published("mean_drag");
   const auto [cl_lo, cl_hi] = published("lift_amplitude");
-  EXPECT_TRUE(report_at_least("cylinder Re=100 mean C_D", "C_D", fine.mean_drag, 0.97 * cd_lo));
-  EXPECT_TRUE(report_at_most("cylinder Re=100 mean C_D", "C_D", fine.mean_drag, 1.03 * cd_hi));
-  EXPECT_TRUE(report_at_least("cylinder Re=100 C_L amplitude", "C_L", fine.lift_amplitude, 0.97 * cl_lo));
-  EXPECT_TRUE(report_at_most("cylinder Re=100 C_L amplitude", "C_L", fine.lift_amplitude, 1.03 * cl_hi));
-  // Periodic state: the last two periods' mean C_D agree to 0.5%.
-  EXPECT_TRUE(report_at_most("cylinder Re=100 periodic", "|dC_D| per period", fine.drag_change,
-                             5e-3 * fine.mean_drag));
-  // Grid and time-step convergence: the medium-grid dt change must be smaller than the
-  // coarse-grid one and the grid change smaller than 5% (reported for the table).
-  const double dt_change_coarse = std::abs(r[1].mean_drag - r[0].mean_drag);
-  const double dt_change_medium = std::abs(r[3].mean_drag - r[2].mean_drag);
-  const double grid_change = std::abs(r[3].mean_drag - r[1].mean_drag);
-  fsi::testing::report("cylinder Re=100 dt change of C_D (coarse)", "|dC_D|", dt_change_coarse, 0, true);
-  fsi::testing::report("cylinder Re=100 dt change of C_D (medium)", "|dC_D|", dt_change_medium, 0, true);
-  EXPECT_TRUE(report_at_most("cylinder Re=100 grid change of C_D (dt 0.05)", "|dC_D|/C_D",
-                             grid_change / fine.mean_drag, 0.05));
+  EXPECT_TRUE(report_at_least("cylinder Re=100 mean C_D (grid-converged)", "C_D", cd.value, 0.97 * cd_lo));
+  EXPECT_TRUE(report_at_most("cylinder Re=100 mean C_D (grid-converged)", "C_D", cd.value, 1.03 * cd_hi));
+  const bool cl_converges = std::isfinite(cl.order) && cl.order >= 0.5 && cl.order <= 4.0;
+  const double cl_best = cl_converges ? cl.value : g3.lift_amplitude;
+  EXPECT_TRUE(report_at_least("cylinder Re=100 C_L amplitude (extrapolated, else 128 x 96)", "C_L", cl_best,
+                              0.97 * cl_lo));
+  EXPECT_TRUE(report_at_most("cylinder Re=100 C_L amplitude (extrapolated, else 128 x 96)", "C_L", cl_best,
+                             1.03 * cl_hi));
+  // Periodic state on the finest run: the last two periods' mean C_D agree to 0.1% (the
+  // shedding is established from t ~ 50; by t = 100 the per-period change is ~2e-4 C_D).
+  EXPECT_TRUE(report_at_most("cylinder Re=100 periodic (128 x 96, dt 0.05)", "|dC_D| per period",
+                             g3.drag_change, 1e-3 * g3.mean_drag));
+  // Time step: halving dt changes St on both grids by less than the finest grid's
+  // discretisation error in St, so that dt 0.05 does not limit the comparison.
+  const double dt_coarse = std::abs(r[1].strouhal - r[0].strouhal);
+  const double dt_fine = std::abs(r[4].strouhal - r[3].strouhal);
+  const double grid_error = std::abs(st.value - g3.strouhal);
+  EXPECT_TRUE(report_at_most("cylinder Re=100 dt change of St (64 x 48) vs grid error", "|dSt|", dt_coarse,
+                             grid_error));
+  EXPECT_TRUE(report_at_most("cylinder Re=100 dt change of St (128 x 96) vs grid error", "|dSt|", dt_fine,
+                             grid_error));
   if (const char* w = std::getenv("FSI_WRITE_TABLES"); w && std::string(w) == "1") {
     std::ofstream md(fsi::testing::source_path("validation/fluid/cylinder_re100_table.md"));
     md << "| grid | dt | St | mean C_D | C_L amplitude | last-period dC_D |\n|---|---|---|---|---|---|\n";
@@ -180,5 +236,21 @@ TEST(CylinderRe100, SheddingAgainstPublishedValuesOnTwoGridsAndTwoTimeSteps) {
       md << fmt::format("| {} x {} | {} | {:.4f} | {:.4f} | {:.4f} | {:.1e} |\n", configs[i].ni,
                         configs[i].nj, configs[i].dt, r[i].strouhal, r[i].mean_drag, r[i].lift_amplitude,
                         r[i].drag_change);
+    md << fmt::format("| extrapolated (p = {:.2f}, {:.2f}, {:.2f}) | 0.05 | {:.4f} | {:.4f} | {:.4f} | |\n",
+                      st.order, cd.order, cl.order, st.value, cd.value, cl.value);
   }
+}
+
+// The extrapolation helpers on sequences with a known limit and order: f = 1 + c h^p.
+TEST(CylinderRe100, RichardsonHelpersRecoverAKnownOrderAndLimit) {
+  for (const double p : {0.7, 1.0, 2.0, 3.1}) {
+    const double h1 = 1.0 / 64, h2 = 1.0 / 96, h3 = 1.0 / 128;
+    const auto f = [&](double h) { return 1.0 - 5.0 * std::pow(h, p); };
+    const double q = observed_order(f(h1), f(h2), f(h3), h1, h2, h3);
+    // bisection to 100 halvings and exact data: rounding only (differences of O(1e-4) values)
+    EXPECT_NEAR(q, p, 1e-9);
+    EXPECT_NEAR(extrapolated(f(h2), f(h3), h2, h3, q), 1.0, 1e-12);
+  }
+  // not monotone: no order
+  EXPECT_TRUE(std::isnan(observed_order(1.0, 1.1, 1.05, 1.0 / 64, 1.0 / 96, 1.0 / 128)));
 }
