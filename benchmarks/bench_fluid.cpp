@@ -138,21 +138,20 @@ void set_counters(benchmark::State& state, const Problem& p, int threads_arg = 1
   state.counters["threads"] = static_cast<double>(state.range(threads_arg));
 }
 
-void BM_Residual(benchmark::State& state) {
-  Problem& p = problem(static_cast<int>(state.range(0)));
-  omp_set_num_threads(static_cast<int>(state.range(1)));
+// The timed loops, shared by the one-block and the multi-block benchmarks.
+void time_residual(benchmark::State& state, Problem& p, int threads_arg) {
+  omp_set_num_threads(static_cast<int>(state.range(threads_arg)));
   for (auto _ : state) {
     p.residual->evaluate(p.q, p.r);
     benchmark::ClobberMemory();
   }
-  set_counters(state, p);
+  set_counters(state, p, threads_arg);
 }
 
 // The ADI update alone (D, three block-tridiagonal sweeps, Q += ΔQ); q is restored
 // outside the timed region so that every iteration starts from the same state.
-void BM_AdiStep(benchmark::State& state) {
-  Problem& p = problem(static_cast<int>(state.range(0)));
-  omp_set_num_threads(static_cast<int>(state.range(1)));
+void time_adi_step(benchmark::State& state, Problem& p, int threads_arg) {
+  omp_set_num_threads(static_cast<int>(state.range(threads_arg)));
   const FlowField q0 = p.q;
   for (auto _ : state) {
     p.adi->step(p.q, p.r, p.dt);
@@ -161,7 +160,15 @@ void BM_AdiStep(benchmark::State& state) {
     p.q = q0;
     state.ResumeTiming();
   }
-  set_counters(state, p);
+  set_counters(state, p, threads_arg);
+}
+
+void BM_Residual(benchmark::State& state) {
+  time_residual(state, problem(static_cast<int>(state.range(0))), 1);
+}
+
+void BM_AdiStep(benchmark::State& state) {
+  time_adi_step(state, problem(static_cast<int>(state.range(0))), 1);
 }
 
 // A full pseudo-time iteration as solve_steady does it: boundary conditions,
@@ -183,27 +190,11 @@ void BM_PseudoTimeIteration(benchmark::State& state) {
 
 // The multi-block box: residual and ADI update (as BM_Residual, BM_AdiStep).
 void BM_ResidualBlocks(benchmark::State& state) {
-  Problem& p = problem(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  omp_set_num_threads(static_cast<int>(state.range(2)));
-  for (auto _ : state) {
-    p.residual->evaluate(p.q, p.r);
-    benchmark::ClobberMemory();
-  }
-  set_counters(state, p, 2);
+  time_residual(state, problem(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))), 2);
 }
 
 void BM_AdiStepBlocks(benchmark::State& state) {
-  Problem& p = problem(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  omp_set_num_threads(static_cast<int>(state.range(2)));
-  const FlowField q0 = p.q;
-  for (auto _ : state) {
-    p.adi->step(p.q, p.r, p.dt);
-    benchmark::ClobberMemory();
-    state.PauseTiming();
-    p.q = q0;
-    state.ResumeTiming();
-  }
-  set_counters(state, p, 2);
+  time_adi_step(state, problem(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))), 2);
 }
 
 void block_sizes(benchmark::internal::Benchmark* b) {
