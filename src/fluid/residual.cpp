@@ -15,7 +15,7 @@ namespace fsi::fluid {
 
 namespace {
 
-constexpr int kWeights = 18;  // 6 faces x 3 components
+constexpr int kWeights = 15;  // 5 faces (d+, t1±, t2±; d− needs none) x 3 components
 
 std::array<int, 3> unit(int d) {
   std::array<int, 3> e{0, 0, 0};
@@ -73,7 +73,7 @@ void Residual::build_gradient_weights() {
       const auto& lay = blk.layout();
       const auto n = lay.counts();
       for (int d = 0; d < 3; ++d) {
-        w[static_cast<std::size_t>(d)].assign(lay.size() * kWeights, 0.0);
+        w[static_cast<std::size_t>(d)].assign(lay.size() * kWeights, 0.0F);
         const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;  // cyclic: (d, t1, t2) right-handed
         const auto ed = unit(d), e1 = unit(t1), e2 = unit(t2);
         std::array<int, 3> hi = n;
@@ -104,10 +104,10 @@ void Residual::build_gradient_weights() {
               Mat3 m = Mat3::Zero();
               for (int f = 0; f < 6; ++f) m += h.face_areas[f] * h.face_centres[f].transpose();
               const Mat3 minv = m.inverse();
-              double* wf = w[static_cast<std::size_t>(d)].data() + lay.index(i, j, k) * kWeights;
-              for (int f = 0; f < 6; ++f) {
+              float* wf = w[static_cast<std::size_t>(d)].data() + lay.index(i, j, k) * kWeights;
+              for (int f = 1; f < 6; ++f) {
                 const Vec3 v = minv * h.face_areas[f];
-                for (int c = 0; c < 3; ++c) wf[3 * f + c] = v[c];
+                for (int c = 0; c < 3; ++c) wf[3 * (f - 1) + c] = static_cast<float>(v[c]);
               }
             }
       }
@@ -204,7 +204,7 @@ void Residual::face_fluxes(int b, int d, const Field& q, Field& flux) const {
   const bool visc = viscous();
   const auto& sv = blk.face_vectors(d);
   const auto& centres = blk.centres();
-  const double* weights =
+  const float* weights =
       visc ? grad_weights_[static_cast<std::size_t>(b)][static_cast<std::size_t>(d)].data() : nullptr;
   ParallelErrors errors;
 #pragma omp parallel for collapse(2) schedule(static) if (parallel_worthwhile(lay))

@@ -99,8 +99,12 @@ class Residual {
   std::vector<Field> source_;  // V*S per cell (empty: none)
   std::function<Vec5(const Vec3&)> source_function_;
   std::vector<std::array<std::vector<double>, 3>> face_speed_;  // w_f per face (empty: at rest)
-  // Gradient weights per real face: grad Q = Σ_f φ_f w_fᵀ, 6 Vec3 = 18 doubles per face.
-  std::vector<std::array<std::vector<double>, 3>> grad_weights_;
+  // Gradient weights per real face: grad Q = Σ_f (φ_f − φ_L) w_fᵀ over the auxiliary cell's
+  // faces d+, t1±, t2± (viscous.hpp), 15 values per face in float, computed in double: their
+  // rounding cannot spoil a uniform flow (the differences are zero there). Against 18
+  // doubles per face: bench_fluid 64³ 1,394 → 1,078 heap bytes per cell (test_viscous,
+  // test_mms, the GCL tests).
+  std::vector<std::array<std::vector<float>, 3>> grad_weights_;
   std::vector<std::array<Field, 3>> flux_;  // per block and direction, 5 per face slot
 };
 

@@ -93,31 +93,35 @@ struct AuxiliaryStencilView {
 };
 
 /// Rows u, v, w, T of Σ_f φ_f w_fᵀ, φ_f the auxiliary cell's face values
-/// (auxiliary_cell_face_values) and w_f = weights[3f … 3f+2] per face (f in the order
-/// d−, d+, t1−, t1+, t2−, t2+): the face gradient of the velocity and the temperature,
-/// G(i, j) = ∂(u, v, w, T)_i/∂x_j, which is all the viscous flux needs. Equal to those rows
-/// of the Grad5 sum over auxiliary_cell_face_values up to rounding (test_viscous); it
-/// forms neither the face values nor the pressure row, and it keeps the 4 × 3 sum in
-/// registers (the 5 × 3 Grad5 sum was spilled with overlapping stores: a store-forwarding
-/// stall per term, a third of the residual's face loop in perf on the wing).
+/// (auxiliary_cell_face_values) and w_f the weight vector of face f (order d−, d+, t1−,
+/// t1+, t2−, t2+): the face gradient of the velocity and the temperature,
+/// G(i, j) = ∂(u, v, w, T)_i/∂x_j, which is all the viscous flux needs. Summed as
+/// Σ_f (φ_f − φ_L) w_fᵀ, equal to it since Σ_f w_f = M⁻¹ Σ_f S_f = 0 (closed cell): a
+/// uniform field gives exactly zero whatever the weights' rounding (the residual stores
+/// them in float, Residual::build_gradient_weights), and the d− face (φ_L − φ_L = 0) needs
+/// no weight: `weights` holds the 15 values w_{d+}, w_{t1−}, w_{t1+}, w_{t2−}, w_{t2+}. Equal to those rows
+/// of the Grad5 sum over auxiliary_cell_face_values up to rounding (test_viscous); it forms neither the face
+/// values nor the pressure row, and it keeps the 4 × 3 sum in registers (the 5 × 3 Grad5 sum was spilled with
+/// overlapping stores: a store-forwarding stall per term, a third of the residual's face loop in perf on the
+/// wing).
+template <typename Weight>
 inline Eigen::Matrix<double, 4, 3> auxiliary_cell_velocity_temperature_gradient(
-    const AuxiliaryStencilView& st, const double* weights) {
+    const AuxiliaryStencilView& st, const Weight* weights) {
   using V4 = Eigen::Vector4d;
   const auto ut = [](const double* q) { return Eigen::Map<const V4>(q + kU); };  // (u, v, w, T): kU … kT
-  const V4 l = ut(st.left), r = ut(st.right);
-  const V4 lr = l + r;
-  const std::array<V4, 6> phi{l,
-                              r,
-                              0.25 * (lr + ut(st.left_t1[0]) + ut(st.right_t1[0])),
-                              0.25 * (lr + ut(st.left_t1[1]) + ut(st.right_t1[1])),
-                              0.25 * (lr + ut(st.left_t2[0]) + ut(st.right_t2[0])),
-                              0.25 * (lr + ut(st.left_t2[1]) + ut(st.right_t2[1]))};
+  const V4 l = ut(st.left);
+  const V4 dr = ut(st.right) - l;
+  // φ_f − φ_L for f = d+, t1−, t1+, t2−, t2+ (d−: zero)
+  const std::array<V4, 5> d{dr, 0.25 * (dr + (ut(st.left_t1[0]) - l) + (ut(st.right_t1[0]) - l)),
+                            0.25 * (dr + (ut(st.left_t1[1]) - l) + (ut(st.right_t1[1]) - l)),
+                            0.25 * (dr + (ut(st.left_t2[0]) - l) + (ut(st.right_t2[0]) - l)),
+                            0.25 * (dr + (ut(st.left_t2[1]) - l) + (ut(st.right_t2[1]) - l))};
   V4 gx = V4::Zero(), gy = V4::Zero(), gz = V4::Zero();
-  for (std::size_t f = 0; f < 6; ++f) {
-    const double* w = weights + 3 * f;
-    gx += w[0] * phi[f];
-    gy += w[1] * phi[f];
-    gz += w[2] * phi[f];
+  for (std::size_t f = 0; f < 5; ++f) {
+    const Weight* w = weights + 3 * f;
+    gx += static_cast<double>(w[0]) * d[f];
+    gy += static_cast<double>(w[1]) * d[f];
+    gz += static_cast<double>(w[2]) * d[f];
   }
   Eigen::Matrix<double, 4, 3> g;
   g << gx, gy, gz;

@@ -176,13 +176,14 @@ TEST(Viscous, AuxiliaryCellGradientIsCentralDifferenceOnUniformGrid) {
 
 TEST(Viscous, VelocityTemperatureGradientByViewEqualsTheGrad5Path) {
   // The residual's in-place form (pointers to the ten cells, weights w_f = M⁻¹S_f with
-  // M = Σ_f S_f x̄_fᵀ as Residual::build_gradient_weights stores them) against
-  // green_gauss_gradient_linear_exact (an LU solve of the same M on the assembled face
-  // values): rows u, v, w, T, on randomly distorted auxiliary cells with random cell values.
+  // M = Σ_f S_f x̄_fᵀ of the faces d+, t1±, t2± as Residual::build_gradient_weights stores
+  // them) against green_gauss_gradient_linear_exact (an LU solve of the same M on the
+  // assembled face values): rows u, v, w, T, on randomly distorted auxiliary cells with
+  // random cell values; weights in double and, as the residual keeps them, in float.
   std::mt19937 gen(54);
   std::uniform_real_distribution<double> r(-1.0, 1.0);
   const double h = 0.1;
-  double worst = 0.0;
+  double worst = 0.0, worst_float = 0.0, uniform = 0.0;
   for (int trial = 0; trial < 50; ++trial) {
     Vec3 jitter[3][2][2];
     for (auto& a : jitter)
@@ -200,10 +201,14 @@ TEST(Viscous, VelocityTemperatureGradientByViewEqualsTheGrad5Path) {
     Mat3 m = Mat3::Zero();
     for (int f = 0; f < 6; ++f) m += aux.face_areas[f] * aux.face_centres[f].transpose();
     const Mat3 minv = m.inverse();
-    double w[18];
-    for (int f = 0; f < 6; ++f) {
+    double w[15];
+    float wf[15];
+    for (int f = 1; f < 6; ++f) {
       const Vec3 v = minv * aux.face_areas[f];
-      for (int c = 0; c < 3; ++c) w[3 * f + c] = v[c];
+      for (int c = 0; c < 3; ++c) {
+        w[3 * (f - 1) + c] = v[c];
+        wf[3 * (f - 1) + c] = static_cast<float>(v[c]);
+      }
     }
     const AuxiliaryStencilView view{st.left.data(),
                                     st.right.data(),
@@ -211,13 +216,35 @@ TEST(Viscous, VelocityTemperatureGradientByViewEqualsTheGrad5Path) {
                                     {st.right_t1[0].data(), st.right_t1[1].data()},
                                     {st.left_t2[0].data(), st.left_t2[1].data()},
                                     {st.right_t2[0].data(), st.right_t2[1].data()}};
-    const Eigen::Matrix<double, 4, 3> g = auxiliary_cell_velocity_temperature_gradient(view, w);
-    worst = std::max(worst, (g - ref.bottomRows<4>()).cwiseAbs().maxCoeff() * h);
+    worst = std::max(
+        worst,
+        (auxiliary_cell_velocity_temperature_gradient(view, w) - ref.bottomRows<4>()).cwiseAbs().maxCoeff() *
+            h);
+    worst_float = std::max(
+        worst_float,
+        (auxiliary_cell_velocity_temperature_gradient(view, wf) - ref.bottomRows<4>()).cwiseAbs().maxCoeff() *
+            h);
+    // a uniform field: every difference φ_f − φ_L is zero, so exactly zero with float weights
+    const Vec5 q0 = Vec5::NullaryExpr([&] { return r(gen); });
+    const AuxiliaryStencilView flat{q0.data(),
+                                    q0.data(),
+                                    {q0.data(), q0.data()},
+                                    {q0.data(), q0.data()},
+                                    {q0.data(), q0.data()},
+                                    {q0.data(), q0.data()}};
+    uniform = std::max(uniform, auxiliary_cell_velocity_temperature_gradient(flat, wf).cwiseAbs().maxCoeff());
   }
-  // O(1) values over O(h) distances, summed in another order and through an explicit
-  // inverse instead of LU: a few ulps of 1/h (measured 4), 40 allows M's conditioning.
+  // Double weights: O(1) values over O(h) distances, summed as differences and through an
+  // explicit inverse instead of LU: a few ulps of 1/h, 40 allows M's conditioning.
   EXPECT_TRUE(fsi::testing::report_at_most("viscous: in-place u, T gradient = Grad5 path (distorted cells)",
                                            "max |error| h", worst, 40 * kEps));
+  // Float weights: each weight rounded to 2^-24 relative, five of them times O(1)
+  // differences: a few float ulps (6e-8) of 1/h; 4e-7 leaves a factor of ~7 for M's
+  // conditioning. The viscous flux then carries a relative error of that size, far below
+  // the discretisation error of any grid the MMS studies use (test_mms: orders unchanged).
+  EXPECT_TRUE(fsi::testing::report_at_most("viscous: in-place u, T gradient, float weights (distorted cells)",
+                                           "max |error| h", worst_float, 4e-7));
+  EXPECT_EQ(uniform, 0.0);
 }
 
 TEST(Viscous, ExactForLinearFieldsOnDistortedHexahedra) {
