@@ -10,11 +10,6 @@
 
 namespace fsi::fluid {
 
-// seed eq. 2 (τ_ij), Stokes' hypothesis λ = −⅔μ.
-Mat3 viscous_stress(const Mat3& g, double mu) {
-  return mu * (g + g.transpose() - (2.0 / 3.0) * g.trace() * Mat3::Identity());
-}
-
 // seed eq. 2: F_v·S = (0, τ·S, (τ u + k∇T)·S).
 void throw_non_finite_viscous_flux() {
   throw NumericalError("viscous_flux: non-finite flux");

@@ -30,13 +30,11 @@ namespace fsi::fluid {
 
 using Grad5 = Eigen::Matrix<double, 5, 3>;  ///< G(k, j) = ∂Q_k/∂x_j
 
-/// τ = μ(∇u + ∇uᵀ − ⅔(∇·u)I), grad_u(i, j) = ∂u_i/∂x_j (seed eq. 2; Stokes).
-Mat3 viscous_stress(const Mat3& grad_u, double viscosity);
-
 /// The NumericalError of viscous_flux for a non-finite flux (out of line).
 [[noreturn]] void throw_non_finite_viscous_flux();
 
-/// F_v·S = (0, τS, u·τS + k∇T·S), seed eq. 2. `u` the face velocity. Inline, with τS
+/// F_v·S = (0, τS, u·τS + k∇T·S), seed eq. 2, with τ = μ(∇u + ∇uᵀ − ⅔(∇·u)I) (Stokes),
+/// grad_u(i, j) = ∂u_i/∂x_j. `u` the face velocity. Inline, with τS
 /// formed directly as μ(GS + GᵀS − ⅔ tr(G) S) (the residual calls it once per face and
 /// product; test_viscous checks it against τ written out component by component).
 inline Vec5 viscous_flux(const Vec3& u, const Mat3& grad_u, const Vec3& grad_t, const Vec3& s,
