@@ -23,6 +23,7 @@ add_library(fsi_fluid STATIC
   residual.cpp
   local_time_step.cpp
   adi.cpp
+  diagonal_adi.cpp
   explicit_rk.cpp
   steady_solver.cpp
   grid_motion.cpp

@@ -14,7 +14,7 @@
 namespace fsi::fluid {
 
 AdiSolver::AdiSolver(const Residual& residual, const BoundaryConditions& bcs)
-    : residual_(residual), bcs_(bcs) {
+    : residual_(residual), bcs_(bcs), diagonal_(residual) {
   const auto& grid = residual.grid();
   patch_of_.resize(static_cast<std::size_t>(grid.block_count()));
   for (int b = 0; b < grid.block_count(); ++b) {
@@ -25,7 +25,7 @@ AdiSolver::AdiSolver(const Residual& residual, const BoundaryConditions& bcs)
           static_cast<std::size_t>(lay.n(t[0]) * lay.n(t[1])), -1);
     }
     x_.push_back(grid.block(b).make_field(5));
-    d_.emplace_back(lay.size() * 25, 0.0);
+    d_.emplace_back();  // sized by build_diagonal (the diagonal form never needs it)
   }
   for (int p = 0; p < static_cast<int>(grid.patches().size()); ++p) {
     const auto& pt = grid.patches()[static_cast<std::size_t>(p)];
@@ -40,8 +40,14 @@ AdiSolver::AdiSolver(const Residual& residual, const BoundaryConditions& bcs)
 
 void AdiSolver::step(FlowField& q, const FlowField& r, const std::vector<Field>& dt, double time_coefficient,
                      double ur_floor) {
-  sweep(q, r, dt, time_coefficient, ur_floor);
   const auto& grid = residual_.grid();
+  if (form_ == AdiForm::diagonal)
+    for_each_block(grid, [&](int b) {
+      diagonal_.solve(b, q, dt[static_cast<std::size_t>(b)], time_coefficient, ur_floor, r.block(b),
+                      x_[static_cast<std::size_t>(b)]);
+    });
+  else
+    sweep(q, r, dt, time_coefficient, ur_floor);
   for_each_block(grid, [&](int b) {
     const auto& lay = grid.block(b).layout();
     const auto n = lay.counts();
@@ -81,7 +87,9 @@ void AdiSolver::build_diagonal(int b, const FlowField& q, const std::vector<Fiel
   const auto& gas = residual_.gas();
   const Field& qb = q.block(b);
   const Field& ur = residual_.reference_velocity()[static_cast<std::size_t>(b)];
-  double* db = d_[static_cast<std::size_t>(b)].data();
+  auto& dstore = d_[static_cast<std::size_t>(b)];
+  dstore.resize(lay.size() * 25);  // once (no reallocation after the first call)
+  double* db = dstore.data();
   const auto n = lay.counts();
   ParallelErrors errors;
 #pragma omp parallel for collapse(2) schedule(static) if (parallel_worthwhile(lay))
@@ -244,6 +252,15 @@ void AdiSolver::sweep(const FlowField& q, const FlowField& r, const std::vector<
 void AdiSolver::factor(const FlowField& q, const std::vector<Field>& dt, double time_coefficient,
                        double ur_floor) {
   const auto& grid = residual_.grid();
+  if (form_ == AdiForm::diagonal) {
+    factors_ = {};
+    factors_single_ = {};
+    for_each_block(grid, [&](int b) {
+      diagonal_.factor(b, q, dt[static_cast<std::size_t>(b)], time_coefficient, ur_floor);
+    });
+    return;
+  }
+  diagonal_.release();
   const auto blocks = static_cast<std::size_t>(grid.block_count());
   auto factor_into = [&](auto& store) {
     using Row = typename std::remove_reference_t<decltype(store)>::value_type::value_type::value_type;
@@ -303,7 +320,13 @@ void AdiSolver::apply_factored(const FlowField& r, FlowField& dq) {
       dq.block(b) = xb;
     });
   };
-  if (factors_.size() == blocks)
+  if (diagonal_.factored())
+    for_each_block(grid, [&](int b) {
+      Field& xb = x_[static_cast<std::size_t>(b)];
+      diagonal_.apply(b, r.block(b), xb);
+      dq.block(b) = xb;
+    });
+  else if (factors_.size() == blocks)
     apply_with(factors_);
   else if (factors_single_.size() == blocks)
     apply_with(factors_single_);
@@ -316,6 +339,7 @@ void AdiSolver::release_factors() {
   factors_.shrink_to_fit();
   factors_single_.clear();
   factors_single_.shrink_to_fit();
+  diagonal_.release();
 }
 
 }  // namespace fsi::fluid

@@ -12,11 +12,15 @@
 // Boundary faces: the ghost state's dependence on the interior,
 // ∂Q_g/∂Q_i (BoundaryConditions::ghost_jacobian), is folded into the diagonal;
 // across interfaces the neighbour's update is lagged (explicit).
+// AdiForm::diagonal replaces the block factors by the diagonalised ones of diagonal_adi.hpp
+// (Pulliam & Chaussee 1981 with the Weiss-Smith eigenvectors): scalar tridiagonal
+// systems in characteristic variables, boundaries explicit.
 
 #include <vector>
 
 #include "fluid/block_tridiagonal.hpp"
 #include "fluid/boundary_conditions.hpp"
+#include "fluid/diagonal_adi.hpp"
 #include "fluid/residual.hpp"
 #include "fluid/roe.hpp"
 
@@ -59,6 +63,12 @@ class AdiSolver {
   void set_factor_precision(FactorPrecision p) { precision_ = p; }
   FactorPrecision factor_precision() const { return precision_; }
 
+  /// The factors: 5 × 5 block-tridiagonal (default) or diagonalised (diagonal_adi.hpp;
+  /// about a third of the block form's time per update and 0.4 kB per cell of factors,
+  /// the same converged states). Takes effect at the next step() or factor().
+  void set_form(AdiForm f) { form_ = f; }
+  AdiForm form() const { return form_; }
+
  private:
   // Per-thread storage of one grid line.
   struct LineWork {
@@ -92,6 +102,8 @@ class AdiSolver {
   std::vector<std::array<std::vector<FactoredRow>, 3>> factors_;
   std::vector<std::array<std::vector<FactoredRowSingle>, 3>> factors_single_;
   FactorPrecision precision_ = FactorPrecision::double_precision;
+  AdiForm form_ = AdiForm::block;
+  DiagonalAdi diagonal_;
 };
 
 }  // namespace fsi::fluid

@@ -80,6 +80,7 @@ fsi_add_test(test_dual_time_moving_wall SOURCES test_dual_time_moving_wall.cpp
 fsi_add_test(test_dual_time_order SOURCES test_dual_time_order.cpp
              LABELS verification TIMEOUT 600 LIBS fsi_fluid)
 fsi_add_test(test_adi SOURCES test_adi.cpp LABELS verification TIMEOUT 60 LIBS fsi_fluid)
+fsi_add_test(test_diagonal_adi SOURCES test_diagonal_adi.cpp LABELS verification TIMEOUT 120 LIBS fsi_fluid)
 fsi_add_test(test_local_time_step SOURCES test_local_time_step.cpp
              LABELS unit TIMEOUT 60 LIBS fsi_fluid)
 fsi_add_test(test_unsteady_case SOURCES test_unsteady_case.cpp
