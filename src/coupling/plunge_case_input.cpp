@@ -199,6 +199,7 @@ std::uint64_t plunge_fingerprint(const CaseFile& c, const PlungeInput& in, const
   // Hashed only when on, so that the checkpoints written before the key existed still match.
   if (fo.inner_solver == fluid::InnerSolver::newton_krylov && fo.krylov.single_precision_factors)
     h.text("preconditioner_single_precision");
+  if (fo.adi_form == fluid::AdiForm::diagonal) h.text("adi_diagonal");  // likewise
   for (const auto& blk : grid.blocks()) {
     h.integer(blk.ni());
     h.integer(blk.nj());

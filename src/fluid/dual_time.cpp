@@ -98,6 +98,7 @@ DualTimeSolver::DualTimeSolver(MultiblockGrid& grid, Residual& residual, Boundar
       adi_(residual, bcs),
       time_(options.start_time) {
   validate(options_);
+  adi_.set_form(options_.adi_form);
   if (&residual.grid() != &grid)
     throw InputError("DualTimeSolver: the residual must be built on the grid the solver moves");
   if (initial.block_count() != grid.block_count())

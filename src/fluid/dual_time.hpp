@@ -92,6 +92,8 @@ struct DualTimeOptions {
   /// does not depend on L). ≥ 0; 0: no floor (Γ with the spatial U_r).
   double pseudo_time_length = 0.0;
   InnerSolver inner_solver = InnerSolver::adi;
+  /// Factors of the ADI update or preconditioner (adi.hpp, diagonal_adi.hpp).
+  AdiForm adi_form = AdiForm::block;
   /// GMRES controls of the newton_krylov inner solver (restart, products per Newton
   /// step, forcing tolerance, side); unused by adi. Right-preconditioned by default: in
   /// DualTimeSolver that means GMRES minimises R*/V per equation, the inner criterion's

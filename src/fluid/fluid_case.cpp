@@ -38,6 +38,7 @@ FluidSteadySetup read_fluid_steady_case(const CaseFile& c) {
   s.grid = read_grid(c, fluid_case_bytes_per_cell(!c.boolean("flow.inviscid"), false));
   s.spatial = read_spatial_options(c);
   s.steady.scheme = c.string("numerics.scheme") == "rk" ? PseudoTimeScheme::rk : PseudoTimeScheme::adi;
+  s.steady.adi_form = read_adi_form(c);
   s.steady.cfl = c.real("numerics.cfl");
   s.steady.cfl_start = std::min(c.real("numerics.cfl_start"), s.steady.cfl);
   s.steady.cfl_ramp = static_cast<int>(c.integer("numerics.cfl_ramp"));

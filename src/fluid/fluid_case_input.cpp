@@ -109,6 +109,11 @@ void declare_fluid_input_keys(CaseSchema& s, const std::string& bc_table) {
   s.add(real_key("numerics.kappa", "MUSCL kappa", "", 1.0 / 3.0)).range(-1.0, 1.0);
   s.add(real_key("numerics.limiter_k", "van Albada eps = (K h)^3: K", "", 1.0)).range(0.0, 1.0e3);
   s.add(string_key("numerics.limiter", "MUSCL limiter", "van_albada", {"van_albada", "none", "first_order"}));
+  s.add(string_key("numerics.adi",
+                   "factors of the AF-ADI update (and of the newton_krylov preconditioner): 5 x 5 block "
+                   "tridiagonal, or diagonalised (Pulliam-Chaussee with the Weiss-Smith eigenvectors: scalar "
+                   "tridiagonal, a third of the time per update, weaker per iteration)",
+                   "block", {"block", "diagonal"}));
   s.add(real_key("numerics.entropy_fix", "Harten entropy fix fraction on u' +- c'", "", 0.0)).range(0.0, 1.0);
 }
 
@@ -383,6 +388,10 @@ FlowConditions read_flow_conditions(const CaseFile& c) {
   return fc;
 }
 
+AdiForm read_adi_form(const CaseFile& c) {
+  return c.string("numerics.adi") == "diagonal" ? AdiForm::diagonal : AdiForm::block;
+}
+
 SpatialOptions read_spatial_options(const CaseFile& c) {
   SpatialOptions o;
   o.set_preconditioning(c.boolean("numerics.preconditioning"));
@@ -510,6 +519,7 @@ DualTimeOptions read_dual_time_options(const CaseFile& c, double dt, const std::
   o.extrapolated_start = c.boolean("inner.extrapolated_start");
   o.inner_solver =
       c.string("inner.solver") == "newton_krylov" ? InnerSolver::newton_krylov : InnerSolver::adi;
+  o.adi_form = read_adi_form(c);
   o.krylov.restart = o.krylov.max_iterations = static_cast<int>(c.integer("inner.krylov_vectors"));
   o.krylov.tolerance = c.real("inner.krylov_tolerance");
   o.krylov.coarse_correction = c.boolean("inner.coarse_correction");

@@ -59,6 +59,8 @@ std::uint64_t fluid_case_bytes_per_cell(const CaseFile& c, bool unsteady);
 MultiblockGrid read_grid(const CaseFile& c, std::uint64_t bytes_per_cell);
 /// [numerics] preconditioning, MUSCL and Roe settings.
 SpatialOptions read_spatial_options(const CaseFile& c);
+/// numerics.adi (block | diagonal).
+AdiForm read_adi_form(const CaseFile& c);
 /// [inner] keys of the dual-time inner iterations (fluid_unsteady, fsi_plunge):
 /// max_iterations, relative_tolerance, absolute_tolerance, cfl, cfl_start, cfl_ramp,
 /// solver, krylov_vectors, krylov_tolerance, coarse_correction, rounding_floor, pseudo_time_length,

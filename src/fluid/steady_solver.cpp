@@ -35,6 +35,7 @@ SteadyResult solve_steady(const BoundaryConditions& bcs, Residual& residual, Flo
   FlowField last_good;
   std::vector<Field> dt;
   AdiSolver adi(residual, bcs);
+  adi.set_form(o.adi_form);
   ExplicitRk rk(residual, bcs, o.rk_stages);
   Progress progress(o.label, o.max_iterations);
   double r0 = 0.0;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fluid/boundary_conditions.hpp"
+#include "fluid/diagonal_adi.hpp"
 #include "fluid/residual.hpp"
 
 namespace fsi::fluid {
@@ -18,9 +19,10 @@ enum class PseudoTimeScheme { adi, rk };
 
 struct SteadyOptions {
   PseudoTimeScheme scheme = PseudoTimeScheme::adi;
-  double cfl = 20.0;       ///< final CFL
-  double cfl_start = 1.0;  ///< first CFL (geometric ramp)
-  int cfl_ramp = 50;       ///< iterations of the ramp (0: none)
+  AdiForm adi_form = AdiForm::block;  ///< factors of the ADI scheme (adi.hpp, diagonal_adi.hpp)
+  double cfl = 20.0;                  ///< final CFL
+  double cfl_start = 1.0;             ///< first CFL (geometric ramp)
+  int cfl_ramp = 50;                  ///< iterations of the ramp (0: none)
   int rk_stages = 4;
   int max_iterations = 2000;
   /// Converged when the continuity residual (L2 of R/V) has dropped by this factor

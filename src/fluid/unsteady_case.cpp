@@ -226,6 +226,7 @@ std::uint64_t fingerprint(const CaseFile& c, const MultiblockGrid& grid, const F
   // existed still match.
   if (o.inner_solver == InnerSolver::newton_krylov && o.krylov.single_precision_factors)
     s += "preconditioner_single_precision|";
+  if (o.adi_form == AdiForm::diagonal) s += "adi_diagonal|";  // likewise: only when not the default
   s += motion + fmt::format("|{}", c.real("initial.lift_velocity"));
   std::uint64_t h = io::fnv1a64({reinterpret_cast<const unsigned char*>(s.data()), s.size()});
   for (const auto& blk : grid.blocks()) {

@@ -35,6 +35,7 @@ struct Study {
   bool right_preconditioned = false;  // newton_krylov: GMRES in the criterion's norm
   bool frozen_ur = false;             // newton_krylov: U_r held in the Jacobian products
   bool single_factors = false;        // newton_krylov: preconditioner factors stored in float
+  AdiForm adi_form = AdiForm::block;  // the ADI update's / preconditioner's factors
   bool extrapolated_start = false;    // each step starts from 2Q^n - Q^(n-1)
   double relative_tolerance = 1e-9;
   double absolute_tolerance = 1e-12;
@@ -116,6 +117,7 @@ Solution solve(const Study& st, int steps) {
     o.krylov.right_preconditioned = st.right_preconditioned;
     o.frozen_jacobian_ur = st.frozen_ur;
     o.krylov.single_precision_factors = st.single_factors;
+    o.adi_form = st.adi_form;
   }
   o.extrapolated_start = st.extrapolated_start;
   // Inner tolerance far below the temporal error of the finest compared level (~1e-5):
@@ -268,6 +270,27 @@ TEST(DualTimeOrder, SinglePrecisionFactorsLeaveTheStepSolution) {
                        true);
   EXPECT_TRUE(fsi::testing::report_at_most("vortex M0.05 N=16, float factors", "mean Newton steps per step",
                                            b.mean_inner, a.mean_inner + 1.0));
+}
+
+// The diagonalised ADI (diagonal_adi.hpp) as the Newton-Krylov preconditioner: a weaker
+// fixed preconditioner (more GMRES products, reported), the same step solutions to the
+// inner tolerance (1e-9 relative: ~1e-8 of |u∞|, as for the float factors above), far
+// inside the temporal error.
+TEST(DualTimeOrder, DiagonalAdiPreconditionerLeavesTheStepSolution) {
+  const int steps = 16;
+  Study st = low_mach_study(0.05, false);
+  st.right_preconditioned = st.frozen_ur = true;  // the coupled cases' settings
+  const Solution a = solve(st, steps);
+  const Solution fine = solve(st, 2 * steps);
+  const double temporal = velocity_error(*a.grid, a.q, fine.q);
+  st.adi_form = AdiForm::diagonal;
+  const Solution b = solve(st, steps);
+  const double d = velocity_error(*a.grid, a.q, b.q);
+  EXPECT_TRUE(fsi::testing::report_at_most("vortex M0.05 N=16, diagonal vs block ADI preconditioner",
+                                           "RMS velocity difference", d, 1e-7));
+  EXPECT_LT(d, 1e-3 * temporal);
+  fsi::testing::report("vortex M0.05 N=16, diagonal ADI preconditioner", "mean Newton steps per step",
+                       b.mean_inner, 0.0, true);
 }
 
 // extrapolated_start: each step's iterations start from 2Qⁿ − Qⁿ⁻¹, whose error is

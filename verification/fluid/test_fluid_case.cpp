@@ -90,6 +90,16 @@ TEST(FluidCase, NonPositiveMachIsRejected) {
   EXPECT_TRUE(contains(m2, "input:") && contains(m2, "flow.mach")) << m2;
 }
 
+TEST(FluidCase, AdiFormIsReadAndAnUnknownOneIsRejected) {
+  EXPECT_EQ(read_fluid_steady_case(parse(kBump)).steady.adi_form, AdiForm::block);  // the default
+  std::string text = kBump;
+  text += "[numerics]\nadi = \"diagonal\"\n";
+  EXPECT_EQ(read_fluid_steady_case(parse(text)).steady.adi_form, AdiForm::diagonal);
+  text.replace(text.find("\"diagonal\""), 10, "\"scalar\"");
+  const std::string m = message_of([&] { read_fluid_steady_case(parse(text)); });
+  EXPECT_TRUE(contains(m, "numerics.adi") && contains(m, "scalar") && contains(m, "diagonal")) << m;
+}
+
 TEST(FluidCase, UnknownBoundaryTypeIsRejected) {
   const std::string text = R"(
 [case]
