@@ -14,6 +14,8 @@ fsi_add_benchmark(bench_model SOURCES bench_model.cpp LIBS fsi_structure)
 fsi_add_benchmark(bench_shell_dynamics SOURCES bench_shell_dynamics.cpp LIBS fsi_structure fsi_io)
 # fluid floor: residual, ADI update, pseudo-time iteration
 fsi_add_benchmark(bench_fluid SOURCES bench_fluid.cpp LIBS fsi_fluid)
+# fluid floor: whole steady cases (bump, flat plate) to a 1e-8 residual drop, block vs diagonal ADI
+fsi_add_benchmark(bench_fluid_cases SOURCES bench_fluid_cases.cpp LIBS fsi_fluid)
 # fluid floor: dual time stepping on a deforming grid (step, grid-motion refresh)
 fsi_add_benchmark(bench_dual_time SOURCES bench_dual_time.cpp LIBS fsi_fluid)
 # fluid floor: GMRES's orthogonalisation per Arnoldi step, against Eigen's Householder GMRES

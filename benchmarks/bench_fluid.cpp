@@ -19,6 +19,7 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -88,7 +89,7 @@ struct Problem {
   std::size_t bytes = 0;
   double cells = 0.0;
 
-  explicit Problem(int n, int blocks = 1) {
+  explicit Problem(int n, int blocks = 1, AdiForm form = AdiForm::block) {
     const std::size_t heap0 = heap_in_use();
     FlowConditions fc;
     fc.mach = 0.1;
@@ -103,6 +104,7 @@ struct Problem {
     so.set_preconditioning(true);
     residual = std::make_unique<Residual>(*grid, fs.gas, so);
     adi = std::make_unique<AdiSolver>(*residual, *bcs);
+    adi->set_form(form);
     q = FlowField(*grid, fs.primitive);
     q.set_from_function(*grid, [&](const Vec3& x) {
       Vec5 v = fs.primitive;
@@ -116,18 +118,26 @@ struct Problem {
     bcs->apply(*grid, q);
     residual->evaluate(q, r);
     local_time_steps(*residual, q, 5.0, dt);
+    {  // one update, so that the ADI storage allocated on first use is counted
+      FlowField qc = q;
+      adi->step(qc, r, dt);
+    }
     cells = static_cast<double>(grid->cell_count());
     bytes = heap_in_use() - heap0;
   }
 };
 
-// One problem per size and block count, built once (64³ takes seconds to set up).
-Problem& problem(int n, int blocks = 1) {
-  static std::vector<std::pair<std::pair<int, int>, std::unique_ptr<Problem>>> cache;
-  for (auto& [key, p] : cache)
-    if (key == std::pair{n, blocks}) return *p;
-  cache.emplace_back(std::pair{n, blocks}, std::make_unique<Problem>(n, blocks));
-  return *cache.back().second;
+// One problem per size, block count and ADI form, built once (64³ takes seconds to set
+// up); only the latest is kept, so that the heap of one does not count in the next.
+Problem& problem(int n, int blocks = 1, AdiForm form = AdiForm::block) {
+  static std::tuple<int, int, AdiForm> key{0, 0, AdiForm::block};
+  static std::unique_ptr<Problem> p;
+  if (!p || key != std::tuple{n, blocks, form}) {
+    p.reset();
+    p = std::make_unique<Problem>(n, blocks, form);
+    key = {n, blocks, form};
+  }
+  return *p;
 }
 
 void set_counters(benchmark::State& state, const Problem& p, int threads_arg = 1) {
@@ -171,10 +181,14 @@ void BM_AdiStep(benchmark::State& state) {
   time_adi_step(state, problem(static_cast<int>(state.range(0))), 1);
 }
 
+// The same with the diagonalised factors (diagonal_adi.hpp).
+void BM_AdiStepDiagonal(benchmark::State& state) {
+  time_adi_step(state, problem(static_cast<int>(state.range(0)), 1, AdiForm::diagonal), 1);
+}
+
 // A full pseudo-time iteration as solve_steady does it: boundary conditions,
 // residual, local time steps, ADI update.
-void BM_PseudoTimeIteration(benchmark::State& state) {
-  Problem& p = problem(static_cast<int>(state.range(0)));
+void time_pseudo_time_iteration(benchmark::State& state, Problem& p) {
   omp_set_num_threads(static_cast<int>(state.range(1)));
   const FlowField q0 = p.q;
   for (auto _ : state) {
@@ -186,6 +200,14 @@ void BM_PseudoTimeIteration(benchmark::State& state) {
   }
   p.q = q0;
   set_counters(state, p);
+}
+
+void BM_PseudoTimeIteration(benchmark::State& state) {
+  time_pseudo_time_iteration(state, problem(static_cast<int>(state.range(0))));
+}
+
+void BM_PseudoTimeIterationDiagonal(benchmark::State& state) {
+  time_pseudo_time_iteration(state, problem(static_cast<int>(state.range(0)), 1, AdiForm::diagonal));
 }
 
 // The multi-block box: residual and ADI update (as BM_Residual, BM_AdiStep).
@@ -213,5 +235,7 @@ void sizes(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_Residual)->Apply(sizes);
 BENCHMARK(BM_AdiStep)->Apply(sizes);
 BENCHMARK(BM_PseudoTimeIteration)->Apply(sizes);
+BENCHMARK(BM_AdiStepDiagonal)->Apply(sizes);
+BENCHMARK(BM_PseudoTimeIterationDiagonal)->Apply(sizes);
 BENCHMARK(BM_ResidualBlocks)->Apply(block_sizes);
 BENCHMARK(BM_AdiStepBlocks)->Apply(block_sizes);
