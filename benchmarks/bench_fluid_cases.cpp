@@ -54,9 +54,8 @@ void solve(benchmark::State& state, const Case& c, const SpatialOptions& so) {
   const double cells = static_cast<double>(c.grid.cell_count());
   state.counters["iterations"] = r.iterations;
   state.counters["converged"] = r.converged ? 1.0 : 0.0;
-  state.counters["per_cell_iteration"] =
-      benchmark::Counter(cells * r.iterations, benchmark::Counter::kIsIterationInvariantRate |
-                                                   benchmark::Counter::kInvert);
+  state.counters["per_cell_iteration"] = benchmark::Counter(
+      cells * r.iterations, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void BM_BumpToConvergence(benchmark::State& state) {

@@ -20,18 +20,21 @@ namespace fsi::fluid {
 CombinedPseudoTimeTerm combined_pseudo_time_term(const Vec5& q, double volume, double dtau,
                                                  double time_coefficient, double pseudo_time_ur,
                                                  const IdealGas& gas) {
-  if (!(dtau > 0.0) || !std::isfinite(dtau) || !(time_coefficient >= 0.0) || !std::isfinite(time_coefficient) ||
-      !(volume > 0.0))
-    throw NumericalError(fmt::format("diagonal ADI: pseudo-time step {}, time coefficient {}, volume {}: need "
-                                     "dtau > 0, a >= 0 and a positive volume",
-                                     dtau, time_coefficient, volume));
+  if (!(dtau > 0.0) || !std::isfinite(dtau) || !(time_coefficient >= 0.0) ||
+      !std::isfinite(time_coefficient) || !(volume > 0.0))
+    throw NumericalError(
+        fmt::format("diagonal ADI: pseudo-time step {}, time coefficient {}, volume {}: need "
+                    "dtau > 0, a >= 0 and a positive volume",
+                    dtau, time_coefficient, volume));
   const double inv = 1.0 / dtau;
   const double rho_p = 1.0 / (gas.gas_constant * q[kT]);  // Θ at U_r = c (ideal gas)
-  const double theta_e = (theta(q, pseudo_time_ur, gas) * inv + rho_p * time_coefficient) / (inv + time_coefficient);
+  const double theta_e =
+      (theta(q, pseudo_time_ur, gas) * inv + rho_p * time_coefficient) / (inv + time_coefficient);
   // 1/U_e² = Θ_e + ρ_T/(ρ c_p), ρ_T/ρ = −1/T; ≥ 1/c² since Θ_e ≥ ρ_p for U_τ ≤ c
   const double inv_ue2 = theta_e - 1.0 / (q[kT] * gas.cp());
   if (!(inv_ue2 > 0.0) || !std::isfinite(inv_ue2))
-    throw NumericalError(fmt::format("diagonal ADI: effective 1/U_r^2 = {} (U_tau = {})", inv_ue2, pseudo_time_ur));
+    throw NumericalError(
+        fmt::format("diagonal ADI: effective 1/U_r^2 = {} (U_tau = {})", inv_ue2, pseudo_time_ur));
   return {volume * (inv + time_coefficient), 1.0 / std::sqrt(inv_ue2)};
 }
 
@@ -69,7 +72,8 @@ CellCharacteristics cell_characteristics(const Vec5& q, const Vec3& mean_area, d
   const double u_prime = vn * (1.0 - alpha);
   out.lambda = {vn * area, (u_prime + out.basis.c_prime) * area, (u_prime - out.basis.c_prime) * area};
   if (viscous)
-    out.viscous = area * area / volume * std::max(4.0 / 3.0 * gas.viscosity, gas.conductivity() / gas.cp()) / rho;
+    out.viscous =
+        area * area / volume * std::max(4.0 / 3.0 * gas.viscosity, gas.conductivity() / gas.cp()) / rho;
   return out;
 }
 
@@ -99,7 +103,8 @@ Vec5 from_characteristic(const CharacteristicBasis& c, const Vec6& w, const Idea
   return dq;
 }
 
-void assemble_scalar_line(const CellCharacteristics* cells, const double* scales, int n, ScalarLineRow* rows) {
+void assemble_scalar_line(const CellCharacteristics* cells, const double* scales, int n,
+                          ScalarLineRow* rows) {
   for (int m = 0; m < n; ++m) {
     const CellCharacteristics& c = cells[m];
     ScalarLineRow& row = rows[m];
@@ -211,9 +216,10 @@ void DiagonalAdi::factor_line(int b, int d, std::ptrdiff_t c0, LineWork& w, Row*
       const double pivot = w.line[mi].diagonal[g] - w.line[mi].lower[g] * prev;
       if (!(pivot > 0.0) || !std::isfinite(pivot)) {
         const auto at = lay.ijk(c0 + m * s);
-        throw NumericalError(fmt::format("diagonal ADI: line pivot {} along {} in block '{}' cell ({}, {}, {}) "
-                                         "(need > 0)",
-                                         pivot, "ijk"[d], blk.name(), at[0], at[1], at[2]));
+        throw NumericalError(
+            fmt::format("diagonal ADI: line pivot {} along {} in block '{}' cell ({}, {}, {}) "
+                        "(need > 0)",
+                        pivot, "ijk"[d], blk.name(), at[0], at[1], at[2]));
       }
       row.lower[g] = w.line[mi].lower[g];
       row.inverse_pivot[g] = 1.0 / pivot;
@@ -248,12 +254,13 @@ void DiagonalAdi::solve_line(int b, int d, std::ptrdiff_t c0, const Row* rows, s
     const auto mi = static_cast<std::size_t>(m);
     for (int e = 0; e < 6; ++e)
       w[mi][e] -=
-          rows[mi].reduced_upper[static_cast<std::size_t>(kCharacteristicGroup[static_cast<std::size_t>(e)])] *
+          rows[mi]
+              .reduced_upper[static_cast<std::size_t>(kCharacteristicGroup[static_cast<std::size_t>(e)])] *
           w[mi + 1][e];
   }
   for (int m = 0; m < nl; ++m)
-    cell_q(x, c0 + m * s) = from_characteristic(rows[static_cast<std::size_t>(m)].basis,
-                                                w[static_cast<std::size_t>(m)], gas);
+    cell_q(x, c0 + m * s) =
+        from_characteristic(rows[static_cast<std::size_t>(m)].basis, w[static_cast<std::size_t>(m)], gas);
 }
 
 // x = Γ_e⁻¹(−r) on the real cells; the ghosts carry −r like adi.cpp's.
@@ -274,7 +281,8 @@ void DiagonalAdi::start(int b, const Field& r, Field& x) const {
       }
 }
 
-void DiagonalAdi::factor(int b, const FlowField& q, const Field& dt, double time_coefficient, double ur_floor) {
+void DiagonalAdi::factor(int b, const FlowField& q, const Field& dt, double time_coefficient,
+                         double ur_floor) {
   prepare_cells(b, q, dt, time_coefficient, ur_floor);
   const auto& lay = residual_.grid().block(b).layout();
   for (int d = 0; d < 3; ++d) {

@@ -127,8 +127,6 @@ class DiagonalAdi {
   /// Whether every block has been factored.
   bool factored() const;
   void release();
-  /// Bytes held per cell by the factors (for the memory report).
-  static constexpr std::size_t bytes_per_cell() { return 3 * sizeof(Row) + sizeof(CellTerm); }
 
  private:
   struct LineWork {
@@ -148,7 +146,7 @@ class DiagonalAdi {
 
   const Residual& residual_;
   std::vector<std::array<std::vector<Row>, 3>> rows_;  // [block][direction], line-major as adi.cpp
-  std::vector<std::vector<CellTerm>> cells_;            // [block][layout slot]
+  std::vector<std::vector<CellTerm>> cells_;           // [block][layout slot]
 };
 
 }  // namespace fsi::fluid

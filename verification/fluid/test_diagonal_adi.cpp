@@ -67,7 +67,8 @@ MatX right_matrix(const CharacteristicBasis& b, const IdealGas& g) {
 // diag of a scalar coefficient per group over the six characteristic unknowns
 MatX group_diagonal(const std::array<double, 3>& v) {
   MatX m = MatX::Zero(6, 6);
-  for (int e = 0; e < 6; ++e) m(e, e) = v[static_cast<std::size_t>(kCharacteristicGroup[static_cast<std::size_t>(e)])];
+  for (int e = 0; e < 6; ++e)
+    m(e, e) = v[static_cast<std::size_t>(kCharacteristicGroup[static_cast<std::size_t>(e)])];
   return m;
 }
 
@@ -85,8 +86,8 @@ TEST(DiagonalAdi, CombinedPseudoTimeTermIsOneScaledPreconditioningMatrix) {
       const Mat5 got = term.scale * preconditioning_matrix(q, term.reference_velocity, g);
       const double err = (got - expected).norm() / expected.norm();
       // a handful of roundings in Θ_e and in each entry: 50 ε
-      EXPECT_TRUE(report_at_most("diagonal ADI: s Gamma(U_e) vs V Gamma/dtau + aV dW/dQ", "relative error", err,
-                                 50 * kEps))
+      EXPECT_TRUE(report_at_most("diagonal ADI: s Gamma(U_e) vs V Gamma/dtau + aV dW/dQ", "relative error",
+                                 err, 50 * kEps))
           << "M " << mach << " a " << a;
       EXPECT_GE(term.reference_velocity, ut * (1 - 1e-14));  // U_e between U_τ and c
       EXPECT_LE(term.reference_velocity, c * (1 + 1e-14));
@@ -139,7 +140,8 @@ TEST(DiagonalAdi, CharacteristicTransformsDiagonaliseGammaInverseA) {
       const double err = (got - expected).norm() / expected.norm();
       // U_e ≥ |u|: the preconditioned eigenvectors are well conditioned (Darmofal & Schmid
       // 1996), the error that of a few products and one LU: 1e3 ε
-      EXPECT_TRUE(report_at_most("diagonal ADI: T Lambda T^-1 vs Gamma_e^-1 A_n", "relative error", err, 1e3 * kEps))
+      EXPECT_TRUE(
+          report_at_most("diagonal ADI: T Lambda T^-1 vs Gamma_e^-1 A_n", "relative error", err, 1e3 * kEps))
           << "M " << mach << " w " << w;
       const auto es = preconditioned_eigensystem(q, area / area.norm(), ue, g, w * c);
       for (int k = 0; k < 3; ++k)
@@ -176,7 +178,8 @@ LineOperators line_operators(const std::vector<Vec5>& q, const Vec3& s, double d
   for (int m = 0; m < n; ++m) {
     const auto mi = static_cast<std::size_t>(m);
     const MatX gt = preconditioning_matrix(q[mi], ue[mi], g) * right_matrix(cc[mi].basis, g);
-    op.diagonal.block(5 * m, 5 * m, 5, 5) = gt * group_diagonal(rows[mi].diagonal) * left_matrix(cc[mi].basis, g);
+    op.diagonal.block(5 * m, 5 * m, 5, 5) =
+        gt * group_diagonal(rows[mi].diagonal) * left_matrix(cc[mi].basis, g);
     if (m > 0)
       op.diagonal.block(5 * m, 5 * (m - 1), 5, 5) =
           gt * group_diagonal(rows[mi].lower) * left_matrix(cc[mi - 1].basis, g);
@@ -189,7 +192,8 @@ LineOperators line_operators(const std::vector<Vec5>& q, const Vec3& s, double d
     const double ur_lo = std::max(ue[lo], ue[mi]), ur_hi = std::max(ue[mi], ue[hi]);
     const RoeJacobians jl = roe_flux_jacobians(q[lo], q[mi], s, ur_lo, g, ro);
     const RoeJacobians jh = roe_flux_jacobians(q[mi], q[hi], s, ur_hi, g, ro);
-    op.block.block(5 * m, 5 * m, 5, 5) = scale[mi] * preconditioning_matrix(q[mi], ue[mi], g) + jh.left - jl.right;
+    op.block.block(5 * m, 5 * m, 5, 5) =
+        scale[mi] * preconditioning_matrix(q[mi], ue[mi], g) + jh.left - jl.right;
     if (m > 0) op.block.block(5 * m, 5 * (m - 1), 5, 5) = -jl.left;
     if (m + 1 < n) op.block.block(5 * m, 5 * (m + 1), 5, 5) = jh.right;
   }
@@ -207,8 +211,8 @@ TEST(DiagonalAdi, LineOperatorEqualsTheBlockOperatorForAUniformState) {
     const MatX d = op.diagonal.middleRows(5, 20), b = op.block.middleRows(5, 20);
     const double err = (d - b).norm() / b.norm();
     // same eigen-decomposition of the same matrix (condition ≤ 1/M): 1e4 ε
-    EXPECT_TRUE(report_at_most("diagonal ADI line vs block line (uniform state)", "relative error", err,
-                               1e4 * kEps))
+    EXPECT_TRUE(
+        report_at_most("diagonal ADI line vs block line (uniform state)", "relative error", err, 1e4 * kEps))
         << "M " << mach;
   }
 }
@@ -247,7 +251,8 @@ VecX gather(const MultiblockGrid& g, const FlowField& f) {
   int row = 0;
   for (int k = 0; k < blk.nk(); ++k)
     for (int j = 0; j < blk.nj(); ++j)
-      for (int i = 0; i < blk.ni(); ++i, row += 5) x.segment<5>(row) = cell_q(f.block(0), blk.layout().index(i, j, k));
+      for (int i = 0; i < blk.ni(); ++i, row += 5)
+        x.segment<5>(row) = cell_q(f.block(0), blk.layout().index(i, j, k));
   return x;
 }
 
@@ -255,8 +260,8 @@ VecX gather(const MultiblockGrid& g, const FlowField& f) {
 //   ΔQ = T_k A_k⁻¹ T_k⁻¹ S T_j A_j⁻¹ T_j⁻¹ S T_i A_i⁻¹ T_i⁻¹ Γ_e⁻¹ (−r),
 // T_d⁻¹ (6N × 5N) and T_d (5N × 6N) block-diagonal, A_d (6N × 6N) the scalar line systems,
 // S = diag(s), dense.
-VecX composed_map(const Residual& res, const FlowField& q, const std::vector<Field>& dtau, double a, double floor,
-                  const VecX& r) {
+VecX composed_map(const Residual& res, const FlowField& q, const std::vector<Field>& dtau, double a,
+                  double floor, const VecX& r) {
   const auto& blk = res.grid().block(0);
   const auto& lay = blk.layout();
   const IdealGas& g = res.gas();
@@ -278,9 +283,10 @@ VecX composed_map(const Residual& res, const FlowField& q, const std::vector<Fie
       }
   VecX x(5 * n);
   for (int m = 0; m < n; ++m)
-    x.segment<5>(5 * m) = preconditioning_matrix(qs[static_cast<std::size_t>(m)], ue[static_cast<std::size_t>(m)], g)
-                              .fullPivLu()
-                              .solve(Vec5(-r.segment<5>(5 * m)));
+    x.segment<5>(5 * m) =
+        preconditioning_matrix(qs[static_cast<std::size_t>(m)], ue[static_cast<std::size_t>(m)], g)
+            .fullPivLu()
+            .solve(Vec5(-r.segment<5>(5 * m)));
   for (int d = 0; d < 3; ++d) {
     MatX tl = MatX::Zero(6 * n, 5 * n), tr = MatX::Zero(5 * n, 6 * n), aw = MatX::Zero(6 * n, 6 * n);
     const auto s = lay.stride(d);
@@ -302,8 +308,8 @@ VecX composed_map(const Residual& res, const FlowField& q, const std::vector<Fie
                                    blk.face_vectors(d)[static_cast<std::size_t>(c + s)]);
           const double w = 0.5 * (res.face_speed(0, d, c) + res.face_speed(0, d, c + s));
           cc[mi] = cell_characteristics(qs[static_cast<std::size_t>(cell[mi])], area, w,
-                                        ue[static_cast<std::size_t>(cell[mi])], blk.volume(ijk[0], ijk[1], ijk[2]),
-                                        res.viscous(), g);
+                                        ue[static_cast<std::size_t>(cell[mi])],
+                                        blk.volume(ijk[0], ijk[1], ijk[2]), res.viscous(), g);
           sc[mi] = scale[static_cast<std::size_t>(cell[mi])];
         }
         std::vector<ScalarLineRow> rows(static_cast<std::size_t>(nl));
@@ -366,7 +372,8 @@ TEST(DiagonalAdi, AppliedFactorsEqualTheComposedMapOnAMovingDistortedGrid) {
   local_time_steps(res, q, 5.0, dtau);
   for (auto& f : r.blocks())
     for (auto& x : f.values()) x = 1e-4 * u(gen);  // small: the step's positivity safeguard stays off
-  for (const auto& [a, floor] : {std::pair{0.0, 0.0}, std::pair{1.5 / 0.05, 0.3}}) {  // steady; BDF2 with floor
+  for (const auto& [a, floor] :
+       {std::pair{0.0, 0.0}, std::pair{1.5 / 0.05, 0.3}}) {  // steady; BDF2 with floor
     const VecX expected = composed_map(res, q, dtau, a, floor, gather(grid, r));
     AdiSolver adi(res, bcs);
     adi.set_form(AdiForm::diagonal);
@@ -379,10 +386,11 @@ TEST(DiagonalAdi, AppliedFactorsEqualTheComposedMapOnAMovingDistortedGrid) {
         << "a " << a;
     FlowField q1 = q;
     adi.step(q1, r, dtau, a, floor);
-    const double err_step =
-        (gather(grid, q1) - gather(grid, q) - expected).cwiseAbs().maxCoeff() / expected.cwiseAbs().maxCoeff();
+    const double err_step = (gather(grid, q1) - gather(grid, q) - expected).cwiseAbs().maxCoeff() /
+                            expected.cwiseAbs().maxCoeff();
     // as above plus the cancellation in q1 − q (|q| ~ 50 |ΔQ| / 1e-4): 1e-16 · 5e5
-    EXPECT_TRUE(report_at_most("diagonal ADI step vs composed dense map", "max relative error", err_step, 1e-9));
+    EXPECT_TRUE(
+        report_at_most("diagonal ADI step vs composed dense map", "max relative error", err_step, 1e-9));
     adi.release_factors();
     EXPECT_THROW(adi.apply_factored(r, dq), fsi::InputError);
   }
@@ -425,5 +433,6 @@ TEST(DiagonalAdi, SteadySolverConvergesToTheBlockFormsState) {
   // both at a 1e-9 residual drop: the states differ by ~1e-9 of the initial error (the
   // free stream's O(1) velocity defect over the bump), times the conditioning of the steady
   // Jacobian at M 0.01 (~1e2 with preconditioning): 1e-7 (measured 1e-10 with both at 1e-10)
-  EXPECT_TRUE(report_at_most("bump: diagonal vs block ADI steady state", "max relative difference", err, 1e-7));
+  EXPECT_TRUE(
+      report_at_most("bump: diagonal vs block ADI steady state", "max relative difference", err, 1e-7));
 }
