@@ -113,7 +113,7 @@ VecX FluidParticipant::solve(const VecX& x) {
   work_ = solver_.trial();
   solver_.unsteady_residual(work_, r_);
   loads_.update_geometry(grid);
-  loads_.from_residual(residual_);
+  loads_.from_residual(residual_, work_);
   const Mat3 rt = rigid.rotation.transpose();
   std::vector<Vec3> f_nodes(surface_.size(), Vec3::Zero());
   total_force_.setZero();

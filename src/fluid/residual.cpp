@@ -38,8 +38,6 @@ Residual::Residual(const MultiblockGrid& grid, const IdealGas& gas, const Spatia
   if (!grid.finalized()) throw InputError("Residual: the grid must be finalized (MultiblockGrid::finalize)");
   for (const auto& blk : grid.blocks()) {
     ur_.push_back(blk.make_field(1, 0.0));
-    std::array<Field, 3> fl{blk.make_field(5), blk.make_field(5), blk.make_field(5)};
-    flux_.push_back(std::move(fl));
   }
   build_gradient_weights();
 }
@@ -192,55 +190,93 @@ double Residual::face_reference_velocity(int block, std::ptrdiff_t left, std::pt
 
 // seed eq. 1-2, §2.1: inviscid Roe/MUSCL flux minus viscous flux through every
 // real direction-d face of block b.
-void Residual::face_fluxes(int b, int d, const Field& q, Field& flux) const {
+// What the face flux of direction d of block b needs, gathered once per direction.
+struct Residual::FaceContext {
+  int b, d;
+  std::ptrdiff_t s, s1, s2;
+  const std::vector<Vec3>* areas;
+  const std::vector<Vec3>* centres;
+  const float* weights;  // null: inviscid
+};
+
+Residual::FaceContext Residual::face_context(int b, int d) const {
   const auto& blk = grid_.block(b);
   const auto& lay = blk.layout();
+  return {
+      b,
+      d,
+      lay.stride(d),
+      lay.stride((d + 1) % 3),
+      lay.stride((d + 2) % 3),
+      &blk.face_vectors(d),
+      &blk.centres(),
+      viscous() ? grad_weights_[static_cast<std::size_t>(b)][static_cast<std::size_t>(d)].data() : nullptr};
+}
+
+// (F − F_v)·S of face slot c (between c − s and c; zero for a collapsed face).
+// Inlined into the face loop (as the loop body it replaced): as a call, GCC kept the gradient
+// and viscous flux out of line, 60 % slower residual (bench_fluid).
+[[gnu::always_inline]] inline Vec5 Residual::flux_at(const FaceContext& x, const Field& q,
+                                                     std::ptrdiff_t c) const {
+  const std::ptrdiff_t s = x.s, s1 = x.s1, s2 = x.s2;
+  const Vec3& area = (*x.areas)[static_cast<std::size_t>(c)];
+  if (!(area.squaredNorm() > 0.0)) return Vec5::Zero();
+  // centre distance across the face: the limiter's ε = (K h)³σ² (reconstruction.hpp)
+  const double h =
+      ((*x.centres)[static_cast<std::size_t>(c)] - (*x.centres)[static_cast<std::size_t>(c - s)]).norm();
+  const FaceStates st = muscl_face_states(cell_q(q, c - 2 * s), cell_q(q, c - s), cell_q(q, c),
+                                          cell_q(q, c + s), options_.muscl, h);
+  const double ur = face_reference_velocity(x.b, c - s, c);
+  Vec5 f = roe_flux(st.left, st.right, area, ur, gas_, options_.roe, face_speed(x.b, x.d, c));
+  if (x.weights) {
+    const AuxiliaryStencilView av{q.cell(c - s),
+                                  q.cell(c),
+                                  {q.cell(c - s - s1), q.cell(c - s + s1)},
+                                  {q.cell(c - s1), q.cell(c + s1)},
+                                  {q.cell(c - s - s2), q.cell(c - s + s2)},
+                                  {q.cell(c - s2), q.cell(c + s2)}};
+    const Eigen::Matrix<double, 4, 3> g =
+        auxiliary_cell_velocity_temperature_gradient(av, x.weights + c * kWeights);
+    const Vec3 u = 0.5 * (cell_q(q, c - s).segment<3>(kU) + cell_q(q, c).segment<3>(kU));
+    f -= viscous_flux(u, g.topRows<3>(), g.row(3).transpose(), area, gas_);
+  }
+  return f;
+}
+
+Vec5 Residual::face_flux(const FlowField& q, int block, int d, std::ptrdiff_t c) const {
+  return flux_at(face_context(block, d), q.block(block), c);
+}
+
+// The fluxes of the direction-d faces added to the cell below each face and subtracted
+// from the one above (real cells only). A thread owns whole k planes (i and j faces) or
+// whole j planes (k faces), so that both cells of each of its faces are its own: no face
+// flux is stored (5 doubles per face, 120 bytes per cell over the three directions).
+void Residual::add_face_fluxes(int b, int d, const Field& q, Field& r) const {
+  const auto& lay = grid_.block(b).layout();
   const auto n = lay.counts();
   std::array<int, 3> hi = n;
   hi[static_cast<std::size_t>(d)] += 1;
-  const std::ptrdiff_t s = lay.stride(d);
-  const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
-  const std::ptrdiff_t s1 = lay.stride(t1), s2 = lay.stride(t2);
-  const bool visc = viscous();
-  const auto& sv = blk.face_vectors(d);
-  const auto& centres = blk.centres();
-  const float* weights =
-      visc ? grad_weights_[static_cast<std::size_t>(b)][static_cast<std::size_t>(d)].data() : nullptr;
+  const FaceContext x = face_context(b, d);
+  const int nd = n[static_cast<std::size_t>(d)];
+  const int po = d == 2 ? 1 : 2, pi = d == 2 ? 2 : 1;  // the plane index a thread owns, the other one
   ParallelErrors errors;
-#pragma omp parallel for collapse(2) schedule(static) if (parallel_worthwhile(lay))
-  for (int k = 0; k < hi[2]; ++k)
-    for (int j = 0; j < hi[1]; ++j)
-      errors.run([&] {
+#pragma omp parallel for schedule(static) if (parallel_worthwhile(lay))
+  for (int a = 0; a < hi[static_cast<std::size_t>(po)]; ++a)
+    errors.run([&] {
+      std::array<int, 3> ijk{};
+      ijk[static_cast<std::size_t>(po)] = a;
+      for (int p = 0; p < hi[static_cast<std::size_t>(pi)]; ++p) {
+        ijk[static_cast<std::size_t>(pi)] = p;
         for (int i = 0; i < hi[0]; ++i) {
-          const std::ptrdiff_t c = lay.index(i, j, k);  // face c: between c - s and c
-          const Vec3& area = sv[static_cast<std::size_t>(c)];
-          Eigen::Map<Vec5> out(flux.cell(c));
-          if (!(area.squaredNorm() > 0.0)) {
-            out.setZero();
-            continue;
-          }
-          // centre distance across the face: the limiter's ε = (K h)³σ² (reconstruction.hpp)
-          const double h =
-              (centres[static_cast<std::size_t>(c)] - centres[static_cast<std::size_t>(c - s)]).norm();
-          const FaceStates st = muscl_face_states(cell_q(q, c - 2 * s), cell_q(q, c - s), cell_q(q, c),
-                                                  cell_q(q, c + s), options_.muscl, h);
-          const double ur = face_reference_velocity(b, c - s, c);
-          Vec5 f = roe_flux(st.left, st.right, area, ur, gas_, options_.roe, face_speed(b, d, c));
-          if (visc) {
-            const AuxiliaryStencilView a{q.cell(c - s),
-                                         q.cell(c),
-                                         {q.cell(c - s - s1), q.cell(c - s + s1)},
-                                         {q.cell(c - s1), q.cell(c + s1)},
-                                         {q.cell(c - s - s2), q.cell(c - s + s2)},
-                                         {q.cell(c - s2), q.cell(c + s2)}};
-            const Eigen::Matrix<double, 4, 3> g =
-                auxiliary_cell_velocity_temperature_gradient(a, weights + c * kWeights);
-            const Vec3 u = 0.5 * (cell_q(q, c - s).segment<3>(kU) + cell_q(q, c).segment<3>(kU));
-            f -= viscous_flux(u, g.topRows<3>(), g.row(3).transpose(), area, gas_);
-          }
-          out = f;
+          ijk[0] = i;
+          const std::ptrdiff_t c = lay.index(ijk);  // face c: between c - s and c
+          const Vec5 f = flux_at(x, q, c);
+          const int m = ijk[static_cast<std::size_t>(d)];
+          if (m > 0) cell_q(r, c - x.s) += f;
+          if (m < nd) cell_q(r, c) -= f;
         }
-      });
+      }
+    });
   errors.rethrow();  // e.g. an inadmissible face state: reach the solver, not std::terminate
 }
 
@@ -250,22 +286,20 @@ void Residual::evaluate(const FlowField& q, FlowField& r) {
   for_each_block(grid_, [&](int b) {
     const auto& blk = grid_.block(b);
     const auto& lay = blk.layout();
-    auto& fl = flux_[static_cast<std::size_t>(b)];
-    for (int d = 0; d < 3; ++d) face_fluxes(b, d, q.block(b), fl[static_cast<std::size_t>(d)]);
     Field& rb = r.block(b);
     const Field* src = source_.empty() ? nullptr : &source_[static_cast<std::size_t>(b)];
-    const std::ptrdiff_t s0 = lay.stride(0), s1 = lay.stride(1), s2 = lay.stride(2);
-    // arithmetic on stored doubles only: nothing in this loop can throw
+    // R = −V S on the real cells, then Σ_f F·S (add_face_fluxes); the ghosts are not touched
 #pragma omp parallel for collapse(2) schedule(static) if (parallel_worthwhile(lay))
     for (int k = 0; k < blk.nk(); ++k)
       for (int j = 0; j < blk.nj(); ++j)
         for (int i = 0; i < blk.ni(); ++i) {
           const std::ptrdiff_t c = lay.index(i, j, k);
-          Vec5 sum = cell_q(fl[0], c + s0) - cell_q(fl[0], c) + cell_q(fl[1], c + s1) - cell_q(fl[1], c) +
-                     cell_q(fl[2], c + s2) - cell_q(fl[2], c);
-          if (src) sum -= cell_q(*src, c);
-          cell_q(rb, c) = sum;
+          if (src)
+            cell_q(rb, c) = -cell_q(*src, c);
+          else
+            cell_q(rb, c).setZero();
         }
+    for (int d = 0; d < 3; ++d) add_face_fluxes(b, d, q.block(b), rb);
   });
 }
 

@@ -73,11 +73,11 @@ class Residual {
 
   /// U_r per cell (1 variable) from the last update.
   const std::vector<Field>& reference_velocity() const { return ur_; }
-  /// Face fluxes (F − F_v)·S of the last evaluate(), S towards increasing index:
-  /// 5 values per direction-d face slot of block b (the surface loads read the wall faces).
-  const Field& face_flux(int block, int d) const {
-    return flux_[static_cast<std::size_t>(block)][static_cast<std::size_t>(d)];
-  }
+  /// Face flux (F − F_v)·S of the direction-d face slot c of block b at q, S towards
+  /// increasing index: the value evaluate() sums for that face (the same arithmetic, with
+  /// the U_r and face speeds as they are now), recomputed: the surface loads read the wall
+  /// faces' (nothing per face is stored).
+  Vec5 face_flux(const FlowField& q, int block, int d, std::ptrdiff_t c) const;
   /// Face U_r: the larger of the two adjacent real cells' values.
   double face_reference_velocity(int block, std::ptrdiff_t left, std::ptrdiff_t right) const;
 
@@ -87,7 +87,10 @@ class Residual {
   bool viscous() const { return options_.viscous && gas_.viscosity > 0.0; }
 
  private:
-  void face_fluxes(int b, int d, const Field& q, Field& flux) const;
+  struct FaceContext;
+  FaceContext face_context(int b, int d) const;
+  Vec5 flux_at(const FaceContext& x, const Field& q, std::ptrdiff_t c) const;
+  void add_face_fluxes(int b, int d, const Field& q, Field& r) const;
   void build_gradient_weights();
   void sample_source();
 
@@ -105,7 +108,6 @@ class Residual {
   // doubles per face: bench_fluid 64³ 1,394 → 1,078 heap bytes per cell (test_viscous,
   // test_mms, the GCL tests).
   std::vector<std::array<std::vector<float>, 3>> grad_weights_;
-  std::vector<std::array<Field, 3>> flux_;  // per block and direction, 5 per face slot
 };
 
 /// Largest |R| component over real cells and its block/cell, for messages.

@@ -106,7 +106,7 @@ void SurfaceLoads::set_reference_pressure(double pressure) {
   reference_pressure_ = pressure;
 }
 
-void SurfaceLoads::from_residual(const Residual& residual) {
+void SurfaceLoads::from_residual(const Residual& residual, const FlowField& q) {
   for (std::size_t f = 0; f < faces_.size(); ++f) {
     const WallFace& w = faces_[f];
     if (!(w.area > 0.0)) {
@@ -114,7 +114,7 @@ void SurfaceLoads::from_residual(const Residual& residual) {
       continue;
     }
     // (F − F_v)·S with S towards increasing index; out of the fluid on a max face.
-    const double* flux = residual.face_flux(w.block, w.direction).cell(w.slot);
+    const Vec5 flux = residual.face_flux(q, w.block, w.direction, w.slot);
     const Vec3 momentum(flux[1], flux[2], flux[3]);
     tractions_[f] = (w.is_max ? 1.0 : -1.0) * momentum / w.area - reference_pressure_ * w.normal;
   }

@@ -22,7 +22,7 @@
 //
 // Sources of the face tractions:
 //   from_residual  the momentum part of the residual's own wall-face flux (F − F_v)·S_out
-//                  divided by |S| (Residual::face_flux after evaluate). This is the
+//                  divided by |S| (Residual::face_flux at the evaluated state). This is the
 //                  conservative definition: the force the flow puts on the wall is
 //                  exactly the momentum that leaves the fluid through the wall faces,
 //                  so the total equals the momentum balance of the discrete equations.
@@ -111,9 +111,9 @@ class SurfaceLoads {
   /// unless finite.
   void set_reference_pressure(double pressure);
   double reference_pressure() const { return reference_pressure_; }
-  /// Tractions from the wall-face fluxes of the residual's last evaluate() (see the
-  /// header), less p_ref n.
-  void from_residual(const Residual& residual);
+  /// Tractions from the residual's wall-face fluxes at q (Residual::face_flux: those of
+  /// an evaluate(q) with the same U_r and face speeds; see the header), less p_ref n.
+  void from_residual(const Residual& residual, const FlowField& q);
   /// Tractions ((p − p_ref) I − τ) n at the face centres; `stress` may be empty (inviscid).
   void from_fields(const std::function<double(const Vec3&)>& pressure,
                    const std::function<Mat3(const Vec3&)>& stress = {});

@@ -396,7 +396,7 @@ UnsteadyCaseSummary run_fluid_unsteady_case(const CaseFile& c, io::OutputDir& ou
       work = solver.trial();
       solver.unsteady_residual(work, r);
       if (motion.map) loads->update_geometry(grid);  // moment arms of the moved faces
-      loads->from_residual(residual);
+      loads->from_residual(residual, work);
       std::vector<Vec3> v;
       if (motion.map) v = loads->face_velocities(solver.motion());
       const LoadTotals t = loads->totals(moment_point, v);

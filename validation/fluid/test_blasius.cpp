@@ -314,7 +314,7 @@ PlateResult solve_plate(const Level& lv) {
     res.evaluate(q, r);
     SurfaceLoads loads(g, {"plate"});
     loads.set_reference_pressure(fs.pressure);
-    loads.from_residual(res);
+    loads.from_residual(res, q);
     const double nu = fs.gas.viscosity / fs.density, uinf = fs.velocity.norm();
     double drag = 0.0, blasius_drag = 0.0;
     for (std::size_t f = 0; f < loads.faces().size(); ++f) {

@@ -112,7 +112,7 @@ TEST(SurfaceLoads, UniformPressureOnClosedSurfaceGivesNoForceOrMoment) {
   // (b) through the residual: a fluid at rest, uniform p and T, viscous, no-slip walls.
   const FluidAtRest rest(g, 0.1);
   const FreeStream& fs = rest.fs;
-  loads.from_residual(rest.res);
+  loads.from_residual(rest.res, rest.q);
   t = loads.totals(x0);
   EXPECT_TRUE(report_at_most("uniform p, residual fluxes", "|F| / (p A)", t.force.norm() / scale, 1e-13));
   EXPECT_TRUE(report_at_most("uniform p, residual fluxes", "|M| / (p A L)", t.moment.norm() / scale, 1e-13));
@@ -240,7 +240,7 @@ TEST(SurfaceLoads, CouetteShearStressAndPowerBalance) {
   bcs.apply(g, q);
   res.evaluate(q, r);
   SurfaceLoads loads(g);
-  loads.from_residual(res);
+  loads.from_residual(res, q);
   const double tau = mu * U / H;
   double worst = 0;
   std::vector<Vec3> wall_velocity;
@@ -295,7 +295,7 @@ TEST(SurfaceLoads, WallForceEqualsMomentumBalanceOfTheResidual) {
         magnitude += rc.segment<3>(1).cwiseAbs();
       }
   SurfaceLoads loads(g);
-  loads.from_residual(res);
+  loads.from_residual(res, q);
   const LoadTotals t = loads.totals(Vec3::Zero());
   double pa = 0;
   for (std::size_t f = 0; f < loads.faces().size(); ++f)
@@ -319,7 +319,7 @@ TEST(SurfaceLoads, ReferencePressureGivesGaugeLoadsOnAnOpenSurface) {
   SurfaceLoads loads(g);
   const FluidAtRest rest(g, 0.05);
   const FreeStream& fs = rest.fs;
-  loads.from_residual(rest.res);
+  loads.from_residual(rest.res, rest.q);
   const double area = b.ly * b.lz;
   LoadTotals t = loads.totals(Vec3::Zero());
   // Absolute: F = p A (−e_x) (the x-min face's normal out of the fluid); round-off of
@@ -328,7 +328,7 @@ TEST(SurfaceLoads, ReferencePressureGivesGaugeLoadsOnAnOpenSurface) {
                              (t.force + fs.pressure * area * Vec3::UnitX()).norm() / (fs.pressure * area),
                              1e-13));
   loads.set_reference_pressure(fs.pressure);
-  loads.from_residual(rest.res);
+  loads.from_residual(rest.res, rest.q);
   t = loads.totals(Vec3::Zero());
   // Gauge: each traction is p n − p n of the same face normal, exactly representable
   // differences of equal numbers: zero up to one rounding of p (~1e-16 p).
