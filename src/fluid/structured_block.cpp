@@ -245,13 +245,17 @@ void StructuredBlock::fill_edge_ghost_nodes() {
   }
 }
 
+Vec3 StructuredBlock::face_centre(int d, int i, int j, int k) const {
+  const auto q = face_nodes(d, i, j, k);
+  return quad_centre(q[0], q[1], q[2], q[3]);
+}
+
 void StructuredBlock::compute_metrics() {
   const std::size_t size = layout_.size();
   const auto n = layout_.counts();
   for (std::size_t d = 0; d < 3; ++d) {
     face_vector_[d].assign(size, Vec3::Zero());
-    face_centre_[d].assign(size, Vec3::Zero());
-    if (swept_volume_[d].size() != size) swept_volume_[d].assign(size, 0.0);
+    if (!swept_volume_[d].empty() && swept_volume_[d].size() != size) swept_volume_[d].assign(size, 0.0);
   }
   volume_.assign(size, 0.0);
   centre_.assign(size, Vec3::Zero());
@@ -262,7 +266,6 @@ void StructuredBlock::compute_metrics() {
     std::array<int, 3> hi{n[0] + kGhost - 1, n[1] + kGhost - 1, n[2] + kGhost - 1};
     hi[static_cast<std::size_t>(d)] += 1;
     auto& fv = face_vector_[static_cast<std::size_t>(d)];
-    auto& fc = face_centre_[static_cast<std::size_t>(d)];
     // geometry arithmetic only: nothing in this loop can throw (the checks follow, serially)
 #pragma omp parallel for schedule(static) if (layout_.cell_count() >= 16384)
     for (int k = -kGhost; k <= hi[2]; ++k)
@@ -270,7 +273,6 @@ void StructuredBlock::compute_metrics() {
         for (int i = -kGhost; i <= hi[0]; ++i) {
           const auto q = face_nodes(d, i, j, k);
           fv[idx(i, j, k)] = quad_vector(q[0], q[1], q[2], q[3]);
-          fc[idx(i, j, k)] = quad_centre(q[0], q[1], q[2], q[3]);
         }
   }
 

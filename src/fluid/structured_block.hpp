@@ -196,14 +196,17 @@ class StructuredBlock {
   const Vec3& centre(int i, int j, int k) const { return centre_[idx(i, j, k)]; }
   /// Face vector of the direction-d face (i, j, k) (see the orientation above).
   const Vec3& face_vector(int d, int i, int j, int k) const { return face_vector_[dsz(d)][idx(i, j, k)]; }
-  const Vec3& face_centre(int d, int i, int j, int k) const { return face_centre_[dsz(d)][idx(i, j, k)]; }
+  /// Centroid of the direction-d face (i, j, k) (quad_centre of its nodes), computed on
+  /// demand: only the loads, the grid checks and the auxiliary-cell weights need it, and
+  /// storing it cost 72 bytes per cell slot.
+  Vec3 face_centre(int d, int i, int j, int k) const;
   /// Arrays by linear index.
   const std::vector<double>& volumes() const { return volume_; }
   const std::vector<Vec3>& centres() const { return centre_; }
   const std::vector<Vec3>& face_vectors(int d) const { return face_vector_[dsz(d)]; }
-  const std::vector<Vec3>& face_centres(int d) const { return face_centre_[dsz(d)]; }
   /// Hook for the geometric conservation law: swept volume of each direction-d
-  /// face over the current time step (zero until a grid-motion unit fills it).
+  /// face over the current time step (empty until a grid-motion unit fills it: a grid at
+  /// rest does not hold it).
   std::vector<double>& swept_volumes(int d) { return swept_volume_[dsz(d)]; }
   const std::vector<double>& swept_volumes(int d) const { return swept_volume_[dsz(d)]; }
   /// Face ghost cells (outside one face, next to a boundary face of non-zero
@@ -230,7 +233,6 @@ class StructuredBlock {
   std::vector<double> volume_;
   std::vector<Vec3> centre_;
   std::array<std::vector<Vec3>, 3> face_vector_;
-  std::array<std::vector<Vec3>, 3> face_centre_;
   std::array<std::vector<double>, 3> swept_volume_;
   long ghost_inverted_ = 0;
 };

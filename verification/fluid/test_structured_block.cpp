@@ -312,7 +312,9 @@ TEST(StructuredBlock, CollapsedAxisGivesZeroAreaFacesAndValidCells) {
         total += b.volume(i, j, k);
       }
     }
-  for (const auto& c : b.face_centres(0)) ASSERT_TRUE(c.allFinite());
+  for (int k = 0; k < nk; ++k)
+    for (int j = 0; j < nj; ++j)
+      for (int i = 0; i <= ni; ++i) ASSERT_TRUE(b.face_centre(0, i, j, k).allFinite());
   for (double v : b.volumes()) ASSERT_TRUE(std::isfinite(v));
   EXPECT_EQ(b.ghost_cells_inverted(), 0);
   // The cells tile the polygon of nj chords exactly: nj · ½ R² sin(Δθ) · lz.
