@@ -75,18 +75,28 @@ AdiSolver::LineWork::LineWork(int n)
     : lower(static_cast<std::size_t>(n)),
       diag(static_cast<std::size_t>(n)),
       upper(static_cast<std::size_t>(n)),
+      d(static_cast<std::size_t>(n)),
       rhs(static_cast<std::size_t>(n)),
       jac(static_cast<std::size_t>(n + 1)) {}
 
 // D = VΓ/Δτ (seed eq. 1: preconditioned pseudo-time term) + a₂V/Δt ∂W/∂Q (dual time:
-// the derivative of the physical-time term a₂V^{n+1}W/Δt of R*).
-void AdiSolver::build_diagonal(int b, const FlowField& q, const std::vector<Field>& dt,
-                               double time_coefficient, double ur_floor) {
-  const auto& blk = residual_.grid().block(b);
-  const auto& lay = blk.layout();
+// the derivative of the physical-time term a₂V^{n+1}W/Δt of R*) of cell c of block b.
+// preconditioning_matrix refuses a non-finite or non-positive U_r (NumericalError).
+Mat5 AdiSolver::diagonal_block(int b, std::ptrdiff_t c, const FlowField& q, const DiagonalInput& in) const {
   const auto& gas = residual_.gas();
-  const Field& qb = q.block(b);
-  const Field& ur = residual_.reference_velocity()[static_cast<std::size_t>(b)];
+  const double v = residual_.grid().block(b).volumes()[static_cast<std::size_t>(c)];
+  const Vec5 qc = cell_q(q.block(b), c);
+  const double ur = residual_.reference_velocity()[static_cast<std::size_t>(b)].cell(c)[0];
+  Mat5 dc = (v / (*in.dt)[static_cast<std::size_t>(b)].cell(c)[0]) *
+            preconditioning_matrix(qc, pseudo_time_reference_velocity(ur, in.ur_floor, qc, gas), gas);
+  if (in.time_coefficient > 0.0) dc += (in.time_coefficient * v) * conservative_jacobian(qc, gas);
+  return dc;
+}
+
+// D of every real cell of block b into d_[b] (factor(): apply_factored has no state to
+// recompute it from).
+void AdiSolver::build_diagonal(int b, const FlowField& q, const DiagonalInput& in) {
+  const auto& lay = residual_.grid().block(b).layout();
   auto& dstore = d_[static_cast<std::size_t>(b)];
   dstore.resize(lay.size() * 25);  // once (no reallocation after the first call)
   double* db = dstore.data();
@@ -98,19 +108,14 @@ void AdiSolver::build_diagonal(int b, const FlowField& q, const std::vector<Fiel
       errors.run([&] {
         for (int i = 0; i < n[0]; ++i) {
           const std::ptrdiff_t c = lay.index(i, j, k);
-          const double v = blk.volumes()[static_cast<std::size_t>(c)];
-          auto dc = Eigen::Map<Mat5>(db + 25 * c);
-          const Vec5 qc = cell_q(qb, c);
-          dc = (v / dt[static_cast<std::size_t>(b)].cell(c)[0]) *
-               preconditioning_matrix(qc, pseudo_time_reference_velocity(ur.cell(c)[0], ur_floor, qc, gas),
-                                      gas);
-          if (time_coefficient > 0.0) dc += (time_coefficient * v) * conservative_jacobian(qc, gas);
+          Eigen::Map<Mat5>(db + 25 * c) = diagonal_block(b, c, q, in);
         }
       });
-  errors.rethrow();  // preconditioning_matrix refuses a non-finite or non-positive U_r
+  errors.rethrow();
 }
 
-std::ptrdiff_t AdiSolver::assemble_line(int b, int d, int b1, int b2, const FlowField& q, LineWork& w) const {
+std::ptrdiff_t AdiSolver::assemble_line(int b, int d, int b1, int b2, const FlowField& q,
+                                        const DiagonalInput& in, LineWork& w) const {
   const auto& blk = residual_.grid().block(b);
   const auto& lay = blk.layout();
   const auto& gas = residual_.gas();
@@ -118,7 +123,6 @@ std::ptrdiff_t AdiSolver::assemble_line(int b, int d, int b1, int b2, const Flow
   const bool visc = residual_.viscous();
   const double mu43 = 4.0 / 3.0 * gas.viscosity, kc = gas.conductivity();
   const Field& qb = q.block(b);
-  const double* db = d_[static_cast<std::size_t>(b)].data();
   const auto n = lay.counts();
   const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
   const std::ptrdiff_t s = lay.stride(d);
@@ -156,7 +160,9 @@ std::ptrdiff_t AdiSolver::assemble_line(int b, int d, int b1, int b2, const Flow
     const std::ptrdiff_t c = c0 + m * s;
     const auto& jl = w.jac[static_cast<std::size_t>(m)];
     const auto& jh = w.jac[static_cast<std::size_t>(m + 1)];
-    w.diag[static_cast<std::size_t>(m)] = Eigen::Map<const Mat5>(db + 25 * c) + jh.left - jl.right;
+    // D along the line, recomputed rather than stored (25 doubles per cell)
+    w.d[static_cast<std::size_t>(m)] = diagonal_block(b, c, q, in);
+    w.diag[static_cast<std::size_t>(m)] = w.d[static_cast<std::size_t>(m)] + jh.left - jl.right;
     w.lower[static_cast<std::size_t>(m)] = -jl.left;
     w.upper[static_cast<std::size_t>(m)] = jh.right;
   }
@@ -197,13 +203,13 @@ std::size_t line_offset(const BlockLayout& lay, int d, int b1, int b2) {
 }
 
 // Right-hand side of the factor along d from the previous factor's result x: −R for
-// the first factor (x holds it), D x for the others.
-void gather_line(const Field& x, const double* d_blocks, int d, std::ptrdiff_t c0, std::ptrdiff_t s, int nl,
+// the first factor (x holds it), D x for the others; dmat(m, c) is D of the line's m-th cell c.
+template <class DMat>
+void gather_line(const Field& x, DMat&& dmat, int d, std::ptrdiff_t c0, std::ptrdiff_t s, int nl,
                  std::vector<Vec5>& rhs) {
   for (int m = 0; m < nl; ++m) {
     const std::ptrdiff_t c = c0 + m * s;
-    rhs[static_cast<std::size_t>(m)] =
-        d == 0 ? Vec5(cell_q(x, c)) : Vec5(Eigen::Map<const Mat5>(d_blocks + 25 * c) * cell_q(x, c));
+    rhs[static_cast<std::size_t>(m)] = d == 0 ? Vec5(cell_q(x, c)) : Vec5(dmat(m, c) * cell_q(x, c));
   }
 }
 
@@ -234,15 +240,16 @@ void AdiSolver::sweep(const FlowField& q, const FlowField& r, const std::vector<
   // blocks are independent within a sweep (interfaces lagged): small ones side by side
   for_each_block(grid, [&](int b) {
     const auto& lay = grid.block(b).layout();
-    build_diagonal(b, q, dt, time_coefficient, ur_floor);
+    const DiagonalInput in{&dt, time_coefficient, ur_floor};
     Field& xb = x_[static_cast<std::size_t>(b)];
     xb = r.block(b);  // X = −R (same layout: no reallocation)
     for (double& v : xb.values()) v = -v;
-    const double* db = d_[static_cast<std::size_t>(b)].data();
     for (int d = 0; d < 3; ++d)
       for_each_line(lay, d, [&](LineWork& w, int b1, int b2) {
-        const std::ptrdiff_t c0 = assemble_line(b, d, b1, b2, q, w);
-        gather_line(xb, db, d, c0, lay.stride(d), lay.n(d), w.rhs);
+        const std::ptrdiff_t c0 = assemble_line(b, d, b1, b2, q, in, w);
+        gather_line(
+            xb, [&](int m, std::ptrdiff_t) -> const Mat5& { return w.d[static_cast<std::size_t>(m)]; }, d, c0,
+            lay.stride(d), lay.n(d), w.rhs);
         solve_block_tridiagonal(w.lower, w.diag, w.upper, w.rhs);
         scatter_line(w.rhs, c0, lay.stride(d), lay.n(d), xb);
       });
@@ -267,12 +274,13 @@ void AdiSolver::factor(const FlowField& q, const std::vector<Field>& dt, double 
     store.resize(blocks);
     for_each_block(grid, [&](int b) {
       const auto& lay = grid.block(b).layout();
-      build_diagonal(b, q, dt, time_coefficient, ur_floor);
+      const DiagonalInput in{&dt, time_coefficient, ur_floor};
+      build_diagonal(b, q, in);
       for (int d = 0; d < 3; ++d) {
         auto& rows = store[static_cast<std::size_t>(b)][static_cast<std::size_t>(d)];
         rows.resize(static_cast<std::size_t>(lay.cell_count()));
         for_each_line(lay, d, [&](LineWork& w, int b1, int b2) {
-          assemble_line(b, d, b1, b2, q, w);
+          assemble_line(b, d, b1, b2, q, in, w);
           factor_block_tridiagonal(
               w.lower, w.diag, w.upper,
               std::span<Row>(rows).subspan(line_offset(lay, d, b1, b2), static_cast<std::size_t>(lay.n(d))));
@@ -309,7 +317,9 @@ void AdiSolver::apply_factored(const FlowField& r, FlowField& dq) {
           ijk[static_cast<std::size_t>((d + 1) % 3)] = b1;
           ijk[static_cast<std::size_t>((d + 2) % 3)] = b2;
           const std::ptrdiff_t c0 = lay.index(ijk);
-          gather_line(xb, db, d, c0, lay.stride(d), lay.n(d), w.rhs);
+          gather_line(
+              xb, [&](int, std::ptrdiff_t c) { return Eigen::Map<const Mat5>(db + 25 * c); }, d, c0,
+              lay.stride(d), lay.n(d), w.rhs);
           solve_factored_block_tridiagonal(
               std::span<const Row>(rows).subspan(line_offset(lay, d, b1, b2),
                                                  static_cast<std::size_t>(lay.n(d))),
@@ -339,6 +349,7 @@ void AdiSolver::release_factors() {
   factors_.shrink_to_fit();
   factors_single_.clear();
   factors_single_.shrink_to_fit();
+  for (auto& d : d_) std::vector<double>().swap(d);
   diagonal_.release();
 }
 

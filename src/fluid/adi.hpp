@@ -72,17 +72,23 @@ class AdiSolver {
  private:
   // Per-thread storage of one grid line.
   struct LineWork {
-    std::vector<Block5> lower, diag, upper;
+    std::vector<Block5> lower, diag, upper, d;
     std::vector<Vec5> rhs;
     std::vector<RoeJacobians> jac;
     explicit LineWork(int n);
   };
-  // D = VΓ/Δτ (+ a₂V/Δt ∂W/∂Q) of every real cell of block b into d_[b].
-  void build_diagonal(int b, const FlowField& q, const std::vector<Field>& dt, double time_coefficient,
-                      double ur_floor);
+  // What D = VΓ/Δτ (+ a₂V/Δt ∂W/∂Q) is formed from.
+  struct DiagonalInput {
+    const std::vector<Field>* dt;
+    double time_coefficient, ur_floor;
+  };
+  Mat5 diagonal_block(int b, std::ptrdiff_t c, const FlowField& q, const DiagonalInput& in) const;
+  // D of every real cell of block b into d_[b] (factor() only).
+  void build_diagonal(int b, const FlowField& q, const DiagonalInput& in);
   // The blocks of line (b1, b2) along direction d of block b (boundary ghost Jacobians
-  // folded into the end pivots); returns the line's first cell.
-  std::ptrdiff_t assemble_line(int b, int d, int b1, int b2, const FlowField& q, LineWork& w) const;
+  // folded into the end pivots) and the line's D (w.d); returns the line's first cell.
+  std::ptrdiff_t assemble_line(int b, int d, int b1, int b2, const FlowField& q, const DiagonalInput& in,
+                               LineWork& w) const;
   // body(LineWork&, b1, b2) for every line of direction d, OpenMP-parallel over lines
   // (one LineWork per thread), exceptions carried out of the parallel region.
   template <class Body>
@@ -95,8 +101,9 @@ class AdiSolver {
   const BoundaryConditions& bcs_;
   // patch index covering each boundary cell face: [block][face] → t0 + n0 * t1 (−1: none)
   std::vector<std::array<std::vector<int>, 6>> patch_of_;
-  std::vector<Field> x_;                // sweep results (5 per cell)
-  std::vector<std::vector<double>> d_;  // D = VΓ/Δτ per cell (25 doubles, column-major)
+  std::vector<Field> x_;  // sweep results (5 per cell)
+  std::vector<std::vector<double>>
+      d_;  // factor(): D per cell (25 doubles, column-major); step() recomputes it
   // factor(): [block][direction] rows of all lines, line (b1, b2) at (b2 n_t1 + b1) n_d
   // (factors_single_ instead with FactorPrecision::single; the other one is empty)
   std::vector<std::array<std::vector<FactoredRow>, 3>> factors_;
