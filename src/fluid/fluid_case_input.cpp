@@ -323,18 +323,19 @@ MultiblockGrid make_grid_impl(const CaseFile& c, std::uint64_t bytes_per_cell) {
 
 std::uint64_t fluid_case_bytes_per_cell(bool viscous, bool unsteady) {
   constexpr std::uint64_t d = sizeof(double), v3 = sizeof(Vec3), q = 5 * d;
-  // StructuredBlock: nodes, face vectors and face centres in 3 directions,
-  // swept volumes in 3, volume, centre (structured_block.hpp)
-  const std::uint64_t geometry = v3 + 3 * v3 + 3 * v3 + 3 * d + d + v3;
-  // Residual: U_r, face fluxes in 3 directions; viscous: 18 gradient weights per
-  // face in 3 directions (residual.cpp)
-  const std::uint64_t residual = d + 3 * q + (viscous ? 3 * 18 * d : 0);
-  // solve_steady: q, r, last good state, RK stage start q0; dt; AdiSolver: ΔQ and
-  // the 5x5 diagonal block D (adi.cpp)
-  const std::uint64_t solver = 4 * q + d + q + 25 * d;
+  // StructuredBlock: nodes, face vectors in 3 directions, volume, centre (face centres are
+  // computed on demand; structured_block.hpp)
+  const std::uint64_t geometry = v3 + 3 * v3 + d + v3;
+  // Residual: U_r; viscous: 15 float gradient weights per face in 3 directions (residual.cpp;
+  // the face fluxes go straight into R)
+  const std::uint64_t residual = d + (viscous ? 3 * 15 * sizeof(float) : 0);
+  // solve_steady: q, r, last good state, RK stage start q0; dt; AdiSolver: ΔQ, and the
+  // diagonal form's per-cell terms (q, U_e, s: diagonal_adi.hpp; the block form recomputes
+  // D along each line)
+  const std::uint64_t solver = 4 * q + d + q + q + 2 * d;
   // dual time (dual_time.hpp, grid_motion.hpp): W^n, W^{n-1}, the committed state,
-  // node positions at n and n-1, face grid speeds in 3 directions
-  const std::uint64_t time = unsteady ? 3 * q + 2 * v3 + 3 * d : 0;
+  // node positions at n and n-1, face grid speeds and swept volumes in 3 directions
+  const std::uint64_t time = unsteady ? 3 * q + 2 * v3 + 3 * d + 3 * d : 0;
   // output: 12 derived values per cell (output_fields)
   const std::uint64_t output = 12 * d;
   return geometry + residual + solver + time + output;
@@ -345,9 +346,9 @@ NewtonKrylovBytes newton_krylov_bytes_per_cell(int krylov_vectors, bool single_p
   const std::uint64_t entry = single_precision_factors ? sizeof(float) : sizeof(double);
   NewtonKrylovBytes b;
   // DualTimeSolver qp_, rp_, dq_; AdiSolver::factor: lower, inverse pivot, reduced upper
-  // (5x5 each) per real cell and direction
+  // (5x5 each) per real cell and direction, and D (5x5, double) per cell
   b.fields = 3 * q;
-  b.factors = 3 * 75 * entry;
+  b.factors = 3 * 75 * entry + 25 * sizeof(double);
   // solve_gmres: the basis (m + 1) and r, t, w; newton_krylov_update: x0, r0, b, y, z and
   // the temporaries of a product (−v, x0 + εv, the packed R*, the unscaled y): 12 in all
   const std::uint64_t m = krylov_vectors > 0 ? static_cast<std::uint64_t>(krylov_vectors) : 0;

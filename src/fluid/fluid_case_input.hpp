@@ -39,8 +39,8 @@ std::uint64_t fluid_case_bytes_per_cell(bool viscous, bool unsteady);
 /// Heap bytes the newton_krylov inner solver adds to that (dual_time_newton.cpp), held
 /// from its first Newton step on: `fields` per cell, ghosts included (three work fields),
 /// and `factors` per real cell (the ADI preconditioner's line factors, 3 × 75 entries in
-/// double or float); and `transient` per real cell during each GMRES solve (the basis of
-/// krylov_vectors + 1 vectors and about 12 more solution-sized work vectors, gmres.cpp).
+/// double or float, and its D, 25 doubles); and `transient` per real cell during each GMRES solve (the basis
+/// of krylov_vectors + 1 vectors and about 12 more solution-sized work vectors, gmres.cpp).
 struct NewtonKrylovBytes {
   std::uint64_t fields = 0;
   std::uint64_t factors = 0;

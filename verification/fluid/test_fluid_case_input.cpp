@@ -156,10 +156,10 @@ extrapolated_start = true
   EXPECT_TRUE(od.krylov.single_precision_factors);  // float factors unless asked for double
   EXPECT_TRUE(DualTimeOptions{}.krylov.single_precision_factors);
   // The case's memory estimate counts the Newton-Krylov storage of its own keys: 12
-  // vectors, double factors (c) against the ADI default (d): 3 work fields, 3 x 75 doubles,
-  // (12 + 1 + 12) x 5 doubles per cell more.
+  // vectors, double factors (c) against the ADI default (d): 3 work fields, 3 x 75 doubles
+  // and the stored D (25 doubles), (12 + 1 + 12) x 5 doubles per cell more.
   EXPECT_EQ(fluid_case_bytes_per_cell(c, true) - fluid_case_bytes_per_cell(d, true),
-            3u * 40u + 3u * 75u * 8u + 25u * 40u);
+            3u * 40u + 3u * 75u * 8u + 25u * 8u + 25u * 40u);
   EXPECT_EQ(fluid_case_bytes_per_cell(d, true), fluid_case_bytes_per_cell(true, true));  // viscous, adi
   // min_iterations above max_iterations is named on input
   const auto bad = fsi::CaseFile::parse(std::string("[case]\ntype = \"any\"\n") + kCylinder +
