@@ -160,8 +160,10 @@ std::ptrdiff_t AdiSolver::assemble_line(int b, int d, int b1, int b2, const Flow
     const std::ptrdiff_t c = c0 + m * s;
     const auto& jl = w.jac[static_cast<std::size_t>(m)];
     const auto& jh = w.jac[static_cast<std::size_t>(m + 1)];
-    // D along the line, recomputed rather than stored (25 doubles per cell)
-    w.d[static_cast<std::size_t>(m)] = diagonal_block(b, c, q, in);
+    // D along the line, recomputed rather than stored (25 doubles per cell) unless factor() has it
+    w.d[static_cast<std::size_t>(m)] =
+        in.stored ? Mat5(Eigen::Map<const Mat5>(d_[static_cast<std::size_t>(b)].data() + 25 * c))
+                  : diagonal_block(b, c, q, in);
     w.diag[static_cast<std::size_t>(m)] = w.d[static_cast<std::size_t>(m)] + jh.left - jl.right;
     w.lower[static_cast<std::size_t>(m)] = -jl.left;
     w.upper[static_cast<std::size_t>(m)] = jh.right;
@@ -274,8 +276,9 @@ void AdiSolver::factor(const FlowField& q, const std::vector<Field>& dt, double 
     store.resize(blocks);
     for_each_block(grid, [&](int b) {
       const auto& lay = grid.block(b).layout();
-      const DiagonalInput in{&dt, time_coefficient, ur_floor};
+      DiagonalInput in{&dt, time_coefficient, ur_floor};
       build_diagonal(b, q, in);
+      in.stored = true;
       for (int d = 0; d < 3; ++d) {
         auto& rows = store[static_cast<std::size_t>(b)][static_cast<std::size_t>(d)];
         rows.resize(static_cast<std::size_t>(lay.cell_count()));

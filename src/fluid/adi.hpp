@@ -63,9 +63,10 @@ class AdiSolver {
   void set_factor_precision(FactorPrecision p) { precision_ = p; }
   FactorPrecision factor_precision() const { return precision_; }
 
-  /// The factors: 5 × 5 block-tridiagonal (default) or diagonalised (diagonal_adi.hpp;
-  /// about a third of the block form's time per update and 0.4 kB per cell of factors,
-  /// the same converged states). Takes effect at the next step() or factor().
+  /// The factors: 5 × 5 block-tridiagonal (default) or diagonalised (diagonal_adi.hpp:
+  /// a fifth of the block form's time per update, 0.4 kB per cell of stored factors, the
+  /// same converged states, more iterations; README "Diagonalised AF-ADI"). Takes effect at the next step()
+  /// or factor().
   void set_form(AdiForm f) { form_ = f; }
   AdiForm form() const { return form_; }
 
@@ -81,6 +82,7 @@ class AdiSolver {
   struct DiagonalInput {
     const std::vector<Field>* dt;
     double time_coefficient, ur_floor;
+    bool stored = false;  // factor(): D is in d_ already (build_diagonal)
   };
   Mat5 diagonal_block(int b, std::ptrdiff_t c, const FlowField& q, const DiagonalInput& in) const;
   // D of every real cell of block b into d_[b] (factor() only).

@@ -245,52 +245,41 @@ TEST(DualTimeOrder, RightPreconditioningAndFrozenUrLeaveTheStepSolution) {
   fsi::testing::report("vortex M0.05 N=16, left", "mean Newton steps per step", a.mean_inner, 0.0, true);
 }
 
-// Preconditioner factors stored in single precision (AdiSolver::FactorPrecision): a
-// different fixed preconditioner, so GMRES's iterates change but each Newton step still
-// solves the same linearised step to the GMRES tolerance, and the inner criterion
-// (1e-9 relative) decides the step's solution: the same as with double factors to
-// ~1e-8 of |u∞| (as between the preconditioning sides above), far inside the temporal
-// error. The Newton steps per step (reported) may differ only through the Krylov
-// iterates: at most one more per step on average (GMRES tolerance 1e-2 per Newton step,
-// which a 1e-7 relative change of the preconditioner cannot move by a whole step).
-TEST(DualTimeOrder, SinglePrecisionFactorsLeaveTheStepSolution) {
+// Two variants of the Newton-Krylov preconditioner, each a different fixed linear map, so
+// GMRES's iterates change but each Newton step still solves the same linearised step to
+// the GMRES tolerance, and the inner criterion (1e-9 relative) decides the step's
+// solution: the same as the reference to ~1e-8 of |u∞| (as between the preconditioning
+// sides above), far inside the temporal error.
+//  - factors stored in single precision (AdiSolver::FactorPrecision): the Newton steps
+//    per step may differ only through the Krylov iterates, at most one more per step on
+//    average (GMRES tolerance 1e-2 per Newton step, which a 1e-7 relative change of the
+//    preconditioner cannot move by a whole step);
+//  - the diagonalised ADI (diagonal_adi.hpp): a weaker map in general (its Newton steps
+//    are reported, not bounded).
+TEST(DualTimeOrder, PreconditionerVariantsLeaveTheStepSolution) {
   const int steps = 16;
   Study st = low_mach_study(0.05, false);
   st.right_preconditioned = st.frozen_ur = true;  // the coupled cases' settings
   const Solution a = solve(st, steps);
-  const Solution fine = solve(st, 2 * steps);
-  const double temporal = velocity_error(*a.grid, a.q, fine.q);
-  st.single_factors = true;
-  const Solution b = solve(st, steps);
-  const double d = velocity_error(*a.grid, a.q, b.q);
-  EXPECT_TRUE(fsi::testing::report_at_most("vortex M0.05 N=16, float vs double factors",
-                                           "RMS velocity difference", d, 1e-7));
-  EXPECT_LT(d, 1e-3 * temporal);
-  fsi::testing::report("vortex M0.05 N=16, double factors", "mean Newton steps per step", a.mean_inner, 0.0,
-                       true);
+  const double temporal = velocity_error(*a.grid, a.q, solve(st, 2 * steps).q);
+  fsi::testing::report("vortex M0.05 N=16, double block factors", "mean Newton steps per step", a.mean_inner,
+                       0.0, true);
+  auto compare = [&](const std::string& name, const Study& variant) {
+    const Solution b = solve(variant, steps);
+    const double d = velocity_error(*a.grid, a.q, b.q);
+    EXPECT_TRUE(fsi::testing::report_at_most("vortex M0.05 N=16, " + name + " vs double block factors",
+                                             "RMS velocity difference", d, 1e-7));
+    EXPECT_LT(d, 1e-3 * temporal);
+    return b.mean_inner;
+  };
+  Study single = st;
+  single.single_factors = true;
   EXPECT_TRUE(fsi::testing::report_at_most("vortex M0.05 N=16, float factors", "mean Newton steps per step",
-                                           b.mean_inner, a.mean_inner + 1.0));
-}
-
-// The diagonalised ADI (diagonal_adi.hpp) as the Newton-Krylov preconditioner: a weaker
-// fixed preconditioner (more GMRES products, reported), the same step solutions to the
-// inner tolerance (1e-9 relative: ~1e-8 of |u∞|, as for the float factors above), far
-// inside the temporal error.
-TEST(DualTimeOrder, DiagonalAdiPreconditionerLeavesTheStepSolution) {
-  const int steps = 16;
-  Study st = low_mach_study(0.05, false);
-  st.right_preconditioned = st.frozen_ur = true;  // the coupled cases' settings
-  const Solution a = solve(st, steps);
-  const Solution fine = solve(st, 2 * steps);
-  const double temporal = velocity_error(*a.grid, a.q, fine.q);
-  st.adi_form = AdiForm::diagonal;
-  const Solution b = solve(st, steps);
-  const double d = velocity_error(*a.grid, a.q, b.q);
-  EXPECT_TRUE(fsi::testing::report_at_most("vortex M0.05 N=16, diagonal vs block ADI preconditioner",
-                                           "RMS velocity difference", d, 1e-7));
-  EXPECT_LT(d, 1e-3 * temporal);
-  fsi::testing::report("vortex M0.05 N=16, diagonal ADI preconditioner", "mean Newton steps per step",
-                       b.mean_inner, 0.0, true);
+                                           compare("float factors", single), a.mean_inner + 1.0));
+  Study diagonal = st;
+  diagonal.adi_form = AdiForm::diagonal;
+  fsi::testing::report("vortex M0.05 N=16, diagonal ADI", "mean Newton steps per step",
+                       compare("diagonal ADI", diagonal), 0.0, true);
 }
 
 // extrapolated_start: each step's iterations start from 2Qⁿ − Qⁿ⁻¹, whose error is
