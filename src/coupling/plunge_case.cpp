@@ -35,6 +35,7 @@
 #include "structure/harmonic_fit.hpp"
 #include "structure/shell_case_input.hpp"
 #include "structure/shell_time_stepper.hpp"
+#include "structure/startup_damping.hpp"
 
 namespace fsi::coupling {
 
@@ -72,6 +73,23 @@ void declare_fsi_plunge_case(CaseSchema& s) {
   // structure
   structure::declare_shell_model_keys(s);
   structure::declare_hht_keys(s, "shell");
+  s.add(real_key(
+            "shell.startup_damping_ratio",
+            "added mass-proportional damping ratio at shell.startup_damping_frequency, held and then "
+            "removed, to shorten the start-up transient (structure/startup_damping.hpp; 0: none, the seed's "
+            "start)",
+            "", 0.0))
+      .range(0.0, 10.0);
+  s.add(real_key("shell.startup_damping_frequency",
+                 "reference frequency of the start-up damping, e.g. the wet first bending from a first run's "
+                 "summary (0: the plunge frequency f)",
+                 "Hz", 0.0))
+      .non_negative();
+  s.add(real_key("shell.startup_damping_periods", "plunge periods with the full start-up damping", "", 1.0))
+      .range(0.0, 1000.0);
+  s.add(real_key("shell.startup_damping_ramp_periods",
+                 "plunge periods over which the start-up damping is then removed (cosine)", "", 6.0))
+      .range(0.0, 1000.0);
   // fluid
   fluid::declare_fluid_input_keys(s, "fluid_bc");
   fluid::declare_inner_keys(s);
@@ -205,6 +223,12 @@ PlungeRunSummary run_one(const CaseFile& c, const PlungeInput& in, const PlungeP
   const io::SolverSettings settings = plunge_solver_settings(c, in, fo);
   const auto ck_file = out.dir() / (tag + ".checkpoint");
   structure::ShellTimeStepper shell(model, plunge, in.dynamics, in.hht);
+  // The Rayleigh mass coefficient of each time level: the case's a0 plus the start-up
+  // damping's a0(t), set before the states at t are computed (restore, each step).
+  const structure::StartupDamping startup = startup_damping(in, p);
+  const auto set_damping = [&shell, &in, &startup](double t) {
+    shell.set_rayleigh_damping(in.hht.rayleigh_mass + startup.mass_coefficient(t), in.hht.rayleigh_stiffness);
+  };
   std::optional<PlungeCheckpoint> resume;
   if (restart) {
     PlungeCheckpointShape shape;
@@ -273,11 +297,13 @@ PlungeRunSummary run_one(const CaseFile& c, const PlungeInput& in, const PlungeP
       m[a] = abs.segment<3>(6 * static_cast<Eigen::Index>(a) + 3);
     }
     shell.set_external_force(f, m);
+    set_damping(resume->shell_time);
     shell.restore(resume->shell_time, resume->shell_q, resume->shell_v, resume->shell_a);
     solver.restore(resume->fluid);
     fluid_nd->deformation().restore_centres(resume->centres);
     body_time = resume->body_time;
   } else {
+    set_damping(0.0);
     shell.start(0.0);
   }
   ShellParticipant shell_side(shell, p.dt);
@@ -337,6 +363,11 @@ PlungeRunSummary run_one(const CaseFile& c, const PlungeInput& in, const PlungeP
     ck.output_steps = output_steps;
     write_plunge_checkpoint(ck_file, fp, ck);
   };
+  if (startup.active())
+    log::info(
+        "{}: start-up damping: ratio {} at {:.4g} Hz (a0 = {:.4g} 1/s) until t/T = {}, removed by t/T = {}",
+        tag, startup.ratio, startup.frequency_hz, startup.mass_coefficient(0.0), startup.hold * p.f,
+        startup.end_time() * p.f);
   if (!resume) write_state(0, true);
   const long quarter = p.steps_per_period % 4 == 0 ? p.steps_per_period / 4 : 0;
   const long last_period = p.steps - p.steps_per_period;
@@ -348,6 +379,7 @@ PlungeRunSummary run_one(const CaseFile& c, const PlungeInput& in, const PlungeP
     fluid_nd->reset_timings();
     timed_structure.reset();
     const auto step_start = std::chrono::steady_clock::now();
+    set_damping(static_cast<double>(n) * p.dt);
     const CoupledStepReport rep = stepper.advance();
     {
       const FluidTimings& ft = fluid_nd->timings();

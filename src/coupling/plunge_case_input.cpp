@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "core/log.hpp"
 #include "coupling/iqn_ils.hpp"
 #include "fluid/dual_time_checkpoint.hpp"
 #include "fluid/fluid_case_input.hpp"
@@ -82,6 +83,19 @@ PlungeInput read_plunge_input(const CaseFile& c, const structure::ShellModel& mo
     c.fail("motion.ramp_periods",
            fmt::format("= {} must end before the fitted window: at most time.periods - response.periods = {}",
                        in.ramp_periods, periods - in.fit_periods));
+  in.startup_ratio = c.real("shell.startup_damping_ratio");
+  in.startup_frequency = c.real("shell.startup_damping_frequency");
+  in.startup_hold_periods = c.real("shell.startup_damping_periods");
+  in.startup_ramp_periods = c.real("shell.startup_damping_ramp_periods");
+  // A warning, not an error: a run may stop inside the schedule and continue with --restart.
+  if (in.startup_ratio > 0.0 && in.startup_hold_periods + in.startup_ramp_periods > periods - in.fit_periods)
+    log::warn(
+        "{}: the start-up damping (shell.startup_damping_periods + startup_damping_ramp_periods = {} + {} "
+        "periods) "
+        "lasts into the fitted window (the last response.periods = {} of time.periods = {}): this run's "
+        "summary "
+        "is not the undamped response",
+        in.where, in.startup_hold_periods, in.startup_ramp_periods, in.fit_periods, periods);
   in.hht = structure::read_hht_options(c, "shell", model);
   in.dynamics.inertia = structure::read_inertia_options(c);
   in.dynamics.reuse_factorization = structure::read_factor_reuse(c, "shell");
@@ -108,6 +122,16 @@ PlungeInput read_plunge_input(const CaseFile& c, const structure::ShellModel& mo
   in.map.foot = c.string("interface.foot") == "rbf" ? FootInterpolation::rbf : FootInterpolation::barycentric;
   in.vtk_every = c.integer("output.vtk_every");
   return in;
+}
+
+structure::StartupDamping startup_damping(const PlungeInput& in, const PlungePlan& p) {
+  structure::StartupDamping d;
+  d.ratio = in.startup_ratio;
+  d.frequency_hz = in.startup_frequency > 0.0 ? in.startup_frequency : p.f;
+  d.hold = in.startup_hold_periods / p.f;
+  d.ramp = in.startup_ramp_periods / p.f;
+  d.validate();
+  return d;
 }
 
 std::unique_ptr<Accelerator> make_plunge_accelerator(const CaseFile& c, const ConvergenceMeasure& m) {
@@ -171,6 +195,11 @@ std::uint64_t plunge_fingerprint(const CaseFile& c, const PlungeInput& in, const
   for (const char* k : {"flow.inviscid", "numerics.preconditioning"}) h.integer(c.boolean(k) ? 1 : 0);
   // Hashed only when on, so that the checkpoints written before the key existed still match.
   if (c.real("motion.ramp_periods") > 0.0) h.real(c.real("motion.ramp_periods"));
+  if (in.startup_ratio > 0.0) {
+    const structure::StartupDamping d = startup_damping(in, p);
+    h.text("startup_damping");
+    for (double x : {d.ratio, d.frequency_hz, d.hold, d.ramp}) h.real(x);
+  }
   for (const char* k : {"coupling.reused_steps", "deformation.max_centres"}) h.integer(c.integer(k));
   for (const auto& b : c.tables("fluid_bc")) {
     h.text(b.string("name"));

@@ -22,6 +22,7 @@
 #include "structure/hht.hpp"
 #include "structure/shell_dynamics.hpp"
 #include "structure/shell_model.hpp"
+#include "structure/startup_damping.hpp"
 
 namespace fsi::coupling {
 
@@ -40,6 +41,9 @@ struct PlungeInput {
   fluid::SpatialOptions spatial;
   double z0 = 0.0, phase = 0.0, chord = 0.0;
   double ramp_periods = 0.0;  ///< motion.ramp_periods: the plunge's start ramp, in periods
+  /// shell.startup_damping_*: ratio, reference frequency [Hz] (0: each run's f), hold and
+  /// removal in plunge periods (startup_damping() makes the schedule of one run).
+  double startup_ratio = 0.0, startup_frequency = 0.0, startup_hold_periods = 0.0, startup_ramp_periods = 0.0;
   structure::HhtOptions hht;
   structure::ShellDynamicsOptions dynamics;
   ConvergenceMeasure measure;
@@ -55,6 +59,8 @@ struct PlungeInput {
 /// The validated input (InputError naming the key otherwise); the model gives the HHT
 /// absolute tolerance's default.
 PlungeInput read_plunge_input(const CaseFile& c, const structure::ShellModel& model);
+/// The start-up damping schedule of one run (times in seconds; inactive when the ratio is 0).
+structure::StartupDamping startup_damping(const PlungeInput& in, const PlungePlan& p);
 /// The [coupling] accelerator (constant | aitken | iqn_ils with its options).
 std::unique_ptr<Accelerator> make_plunge_accelerator(const CaseFile& c, const ConvergenceMeasure& m);
 /// Hash of meshes, materials, water, flow, numerics, the coupling's accelerator (whose

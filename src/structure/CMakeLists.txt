@@ -20,6 +20,7 @@ add_library(fsi_structure STATIC
   static_case.cpp
   # dynamics: HHT-alpha, prescribed base motion, modal analysis, CR inertia
   hht.cpp
+  startup_damping.cpp
   base_motion.cpp
   modal.cpp
   cr_inertia.cpp

@@ -82,14 +82,26 @@ VecX DynamicProblem::solve(const SparseMatrix& a, const VecX& b) {
   return x;
 }
 
+namespace {
+void check_rayleigh(double mass, double stiffness) {
+  if (!(mass >= 0.0 && std::isfinite(mass)) || !(stiffness >= 0.0 && std::isfinite(stiffness)))
+    throw InputError(fmt::format(
+        "HHT: Rayleigh coefficients must be finite and >= 0 (got mass {}, stiffness {})", mass, stiffness));
+}
+}  // namespace
+
+void HhtIntegrator::set_rayleigh_damping(double mass, double stiffness) {
+  check_rayleigh(mass, stiffness);
+  options_.rayleigh_mass = mass;
+  options_.rayleigh_stiffness = stiffness;
+}
+
 HhtIntegrator::HhtIntegrator(DynamicProblem& problem, const HhtOptions& options)
     : problem_(problem), options_(options) {
   const double al = options.alpha;
   if (!(al >= -1.0 / 3.0 && al <= 0.0))
     throw InputError(fmt::format("HHT: alpha = {} is not allowed; alpha must lie in [-1/3, 0]", al));
-  if (!(options.rayleigh_mass >= 0.0) || !(options.rayleigh_stiffness >= 0.0))
-    throw InputError(fmt::format("HHT: Rayleigh coefficients must be >= 0 (got mass {}, stiffness {})",
-                                 options.rayleigh_mass, options.rayleigh_stiffness));
+  check_rayleigh(options.rayleigh_mass, options.rayleigh_stiffness);
   if (!(options.relative_tolerance > 0.0) || !(options.absolute_tolerance > 0.0) ||
       !(options.increment_tolerance > 0.0))
     throw InputError(fmt::format("HHT: tolerances must be > 0 (got relative {}, absolute {}, increment {})",

@@ -166,6 +166,14 @@ class HhtIntegrator {
   /// The last trial state (valid while has_trial()).
   const DynamicState& trial() const { return trial_; }
 
+  /// Sets the Rayleigh coefficients a0, a1 of C_R = a0 M + a1 K for the states
+  /// computed from now on (a damping that varies in time, e.g. startup_damping.hpp,
+  /// set before each step to its value at the step's end). The committed state's
+  /// f_d,n keeps the coefficients it was computed with, so that the −α f_d,n term of
+  /// the next step is the force at t_n: C_R(t) v(t) at every time level. Throws
+  /// InputError for a negative or non-finite coefficient (the integrator unchanged).
+  void set_rayleigh_damping(double mass, double stiffness);
+
   double alpha() const { return options_.alpha; }
   double gamma() const { return gamma_; }
   double beta() const { return beta_; }

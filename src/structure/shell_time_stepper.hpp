@@ -51,6 +51,11 @@ class ShellTimeStepper {
   /// External nodal loads in absolute axes (one force per node; moments optional).
   void set_external_force(const std::vector<Vec3>& forces, const std::vector<Vec3>& moments = {});
 
+  /// Rayleigh coefficients of the states computed from now on (HhtIntegrator::
+  /// set_rayleigh_damping): a damping that varies in time is set before each step
+  /// (and before restore(), whose state's damping force it enters).
+  void set_rayleigh_damping(double mass, double stiffness) { hht_.set_rayleigh_damping(mass, stiffness); }
+
   /// Trial state at committed time + dt. Throws NumericalError when Newton fails
   /// (after the step cuts of HhtOptions); the committed state is then unchanged.
   StepReport advance(double dt);

@@ -18,6 +18,11 @@
 #                                                      shipped one, or none; the coarse wing's thrust with none
 #                                                      is the medium grid's with van Albada's, at 0.7 of the
 #                                                      cost per step: fsi_plunge.md "The limiter")
+#   [shell]  startup_damping_ratio, _frequency,       (only when STARTUP_DAMPING="RATIO HZ HOLD RAMP" is set: the
+#            _periods, _ramp_periods                   added mass-proportional damping held HOLD periods and
+#                                                      removed over RAMP, structure/startup_damping.hpp; HZ 0 is
+#                                                      the plunge frequency. One schedule for every kG given: run
+#                                                      the points that need one separately)
 #   [time]   periods = 2.75 (PERIODS overrides)       (from rest; the windows t/T 0.75-1.75 and 1.75-2.75
 #                                                      give the last period and its change from the one
 #                                                      before: fsi_sweep.py reports both, so the reader sees
@@ -59,6 +64,10 @@ case "$limiter" in
   "" | van_albada | none) ;;
   *) echo "fsi_sweep.sh: LIMITER must be van_albada or none, got '$limiter'" >&2; exit 2 ;;
 esac
+startup="${STARTUP_DAMPING:-}"
+[ -z "$startup" ] || awk -v s="$startup" 'BEGIN { n = split(s, a, " "); if (n != 4) exit 1;
+    for (i = 1; i <= 4; ++i) if (a[i] !~ /^[0-9.]+$/) exit 1; exit !(a[1] + 0 <= 10) }' ||
+  { echo "fsi_sweep.sh: STARTUP_DAMPING must be four numbers >= 0, \"RATIO HZ HOLD RAMP\" (ratio <= 10), got '$startup'" >&2; exit 2; }
 fsi="${FSI:-$root/build/release/bin/fsi}"
 [ -x "$fsi" ] || { echo "fsi_sweep.sh: no fsi at $fsi (build first: bash scripts/build.sh)" >&2; exit 2; }
 case_file="$root/cases/heathcote/${wing}_fsi.toml"
@@ -84,12 +93,17 @@ for kg in "${kgs[@]}"; do
   fi
   mkdir -p "$dir"
   # Section-aware edit: [response] also has a `periods` key.
-  awk -v kg="$kg" -v mach="$mach" -v periods="$periods" -v wing="$wing" -v ramp="$ramp" -v limiter="$limiter" '
+  awk -v kg="$kg" -v mach="$mach" -v periods="$periods" -v wing="$wing" -v ramp="$ramp" -v limiter="$limiter" \
+    -v startup="$startup" '
     /^\[/ { section = $0 }
     section == "[motion]" && /^kG = / { print "kG = " kg; if (ramp != "") print "ramp_periods = " ramp; next }
     section == "[flow]" && /^mach = / { print "mach = " mach; next }
     section == "[numerics]" && /^limiter = / && limiter != "" { print "limiter = \"" limiter "\""; next }
     section == "[time]" && /^periods = / { print "periods = " periods; next }
+    section == "[shell]" && /^alpha = / && startup != "" {
+      print; split(startup, d, " ")
+      print "startup_damping_ratio = " d[1]; print "startup_damping_frequency = " d[2]
+      print "startup_damping_periods = " d[3]; print "startup_damping_ramp_periods = " d[4]; next }
     section == "[case]" && /^description = / {
       print "description = \"Heathcote " wing " wing, kG = " kg ", M " mach " (fsi_sweep.sh)\""; next }
     { print }

@@ -218,16 +218,16 @@ TEST(PlungeCase, ConvergesWithWaterUnitsAndRestartsBitForBit) {
     t.replace(t.find("relative_tolerance = 1e-3"), 25, "relative_tolerance = 3e-3");
     std::ostringstream log;
     fsi::log::set_sink(log);
-    std::vector<coupling::PlungeRunSummary> s;
+    std::vector<coupling::PlungeRunSummary> cont;
     try {
-      s = run(t, part, true);
+      cont = run(t, part, true);
     } catch (...) {
       fsi::log::set_sink(std::cerr);
       throw;
     }
     fsi::log::set_sink(std::cerr);
-    ASSERT_EQ(s.size(), 1u);
-    EXPECT_EQ(s[0].steps, 4);
+    ASSERT_EQ(cont.size(), 1u);
+    EXPECT_EQ(cont[0].steps, 4);
     const std::string m = log.str();
     EXPECT_NE(m.find("inner.relative_tolerance 0.001 -> 0.003"), std::string::npos) << m;
     EXPECT_NE(m.find("coupling.relative_tolerance 0.0001 -> 0.001"), std::string::npos) << m;
@@ -270,6 +270,58 @@ TEST(PlungeCase, RampedStartMovesTheRootByTheSmoothstep) {
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
 
+// shell.startup_damping_* reaches the shell: a heavily damped start (ratio 5 at f, held
+// for the first step and removed over the second) holds the tip's elastic deflection
+// relative to the root below the undamped start's in the damped steps; a restart inside
+// the schedule is bit for bit (the restored state's damping force is the schedule's at
+// its time), and another schedule is another case.
+TEST(PlungeCase, StartupDampingReachesTheShellAndRestartsBitForBit) {
+  const fs::path plain = fresh("sd_plain"), full = fresh("sd_full"), part = fresh("sd_part");
+  const auto text = [](double periods, double ratio, double hold = 0.0625) {
+    std::string t = case_text(periods, "");
+    t.replace(t.find("[response]\nperiods = 0.125"), 26, "[response]\nperiods = 0.0625");
+    if (ratio > 0.0)
+      t += fmt::format(
+          "[shell]\nstartup_damping_ratio = {}\nstartup_damping_periods = {}\n"
+          "startup_damping_ramp_periods = 0.0625\n",
+          ratio, hold);
+    return t;
+  };
+  const fs::path held = fresh("sd_held");
+  run(text(3.0 / 16.0, 0.0), plain);
+  run(text(3.0 / 16.0, 5.0), full);
+  run(text(3.0 / 16.0, 5.0, 1.0), held);  // damped throughout
+  std::vector<std::string> h;
+  const auto a = read_csv(plain / "wing_history.csv", h), b = read_csv(full / "wing_history.csv", h),
+             d = read_csv(held / "wing_history.csv", h);
+  ASSERT_EQ(a.size(), 3u);
+  ASSERT_EQ(b.size(), 3u);
+  ASSERT_EQ(d.size(), 3u);
+  const auto col = [&](const std::string& name) { return fsi::testing::csv_column(h, name); };
+  for (std::size_t i = 0; i < 2; ++i) {
+    const double undamped = std::abs(a[i][col("tip_z_relative")]),
+                 damped = std::abs(b[i][col("tip_z_relative")]);
+    EXPECT_LT(damped, undamped) << "step " << i + 1;
+    EXPECT_EQ(b[i][col("coupling_converged")], 1.0);
+  }
+  // The schedule acts step by step: the same as the held damping while it is held (step
+  // 1, bit for bit), another response once it has been removed (a0 = 0 at step 2).
+  EXPECT_EQ(b[0][col("tip_z_relative")], d[0][col("tip_z_relative")]);
+  EXPECT_NE(b[2][col("tip_z_relative")], d[2][col("tip_z_relative")]);
+  run(text(1.0 / 16.0, 5.0), part);
+  run(text(3.0 / 16.0, 5.0), part, true);
+  for (const char* file : {"wing_history.csv", "wing_summary.csv", "wing.checkpoint"})
+    EXPECT_TRUE(bytes(full / file) == bytes(part / file)) << file << " differs after a restart";
+  try {
+    run(text(4.0 / 16.0, 2.0), part, true);
+    ADD_FAILURE() << "restart with another start-up damping did not fail";
+  } catch (const io::CheckpointError& e) {
+    EXPECT_EQ(e.kind(), io::CheckpointError::Kind::other_case) << e.what();
+  }
+  if (!::testing::Test::HasFailure())
+    for (const auto& dir : {plain, full, held, part}) fs::remove_all(dir);
+}
+
 TEST(PlungeCase, BadInputIsNamedAndWritesNothing) {
   const auto fails_with = [](const std::string& text, const std::string& key) {
     const fs::path dir = fresh("bad");
@@ -295,6 +347,7 @@ TEST(PlungeCase, BadInputIsNamedAndWritesNothing) {
   t = case_text(0.125);  // a ramp that runs into the fitted window (0.125 of 0.125 periods)
   t.replace(t.find("phase = 90.0"), 12, "phase = 90.0\nramp_periods = 0.0625");
   fails_with(t, "motion.ramp_periods");
+  fails_with(case_text(0.125, "[shell]\nstartup_damping_ratio = -0.3\n"), "shell.startup_damping_ratio");
   t = case_text(0.125);
   t.replace(t.find("kG = 1.82"), 9, "kG = 1.82\nfrequency = 2.0");
   fails_with(t, "motion.frequency");
