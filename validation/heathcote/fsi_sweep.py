@@ -12,7 +12,8 @@ last window ends at the run's end (periods 2.75: windows t/T 0.75-1.75 and 1.75-
 last window: mean C_T, mean C_P, eta = C_T/C_P, tip amplitude ratio and lag behind the root (first-harmonic
 fits), the single-mode wet first-bending estimate, mean sub-iterations, the steps whose coupling or fluid solve
 did not converge, and dCT_pct / dtip_pct / dlag_deg, the change from the window before (how periodic the point
-is; empty where the run has one window). decay_periods = ln(100) f / (2 pi zeta f1): the forcing periods over
+is; empty where the run has one window); startup_damping_end_t_over_T, where the case's start-up damping ends
+(0: none; a warning when it lasts into the last window). decay_periods = ln(100) f / (2 pi zeta f1): the forcing periods over
 which the wet mode's free response (the start-up transient of a run from rest) falls to 1 % of its size, from
 that single-mode estimate (f the forcing frequency; empty where zeta or f1 is not positive): how many periods
 a point needs before its window is periodic.
@@ -49,18 +50,30 @@ COLUMNS = ["wing", "kG", "mach", "window_end_t_over_T", "steps", "mean_C_T", "me
            "tip_amplitude_ratio", "tip_phase_lag_deg", "wet_frequency_hz", "wet_damping_ratio", "decay_periods",
            "mean_subiterations",
            "unconverged_coupling_steps", "unconverged_fluid_steps", "dCT_pct", "dtip_pct", "dlag_deg",
-           "reversal_y_over_s", "reversal_quarters"]
+           "reversal_y_over_s", "reversal_quarters", "startup_damping_end_t_over_T"]
 SPAN_COLUMNS = ["wing", "kG", "t_over_T", "y_over_s", "c_n"]
 
 
-def toml_number(text, section, key):
-    """The number of `key = ...` inside [section] of a case file (no TOML parser in Debian's python3 < 3.11)."""
+def toml_number(text, section, key, default=None):
+    """The number of `key = ...` inside [section] of a case file (no TOML parser in Debian's python3 < 3.11);
+    `default` where the key is absent (an error without one)."""
     m = re.search(rf"^\[{re.escape(section)}\]\s*$(.*?)(?=^\[|\Z)", text, re.M | re.S)
     if m:
         k = re.search(rf"^{key}\s*=\s*([-+0-9.eE]+)", m.group(1), re.M)
         if k:
             return float(k.group(1))
+    if default is not None:
+        return default
     raise SystemExit(f"no '{key} = <number>' in [{section}] of the case file")
+
+
+def startup_damping_end(text):
+    """t/T at which the case's start-up damping ([shell] startup_damping_*, structure/startup_damping.hpp) is
+    removed; 0 without one. The schema's defaults: 1 period held, 6 to remove it."""
+    if toml_number(text, "shell", "startup_damping_ratio", 0.0) <= 0.0:
+        return 0.0
+    return (toml_number(text, "shell", "startup_damping_periods", 1.0) +
+            toml_number(text, "shell", "startup_damping_ramp_periods", 6.0))
 
 
 def decay_periods(f, f1, zeta):
@@ -92,7 +105,12 @@ def run_row(wing, kg, folder):
                unconverged_coupling_steps=int((h["coupling_converged"] == 0).sum()),
                unconverged_fluid_steps=int((h["fluid_converged"] == 0).sum()),
                dCT_pct=float("nan"), dtip_pct=float("nan"), dlag_deg=float("nan"),
-               reversal_y_over_s=float("nan"), reversal_quarters=float("nan"), span=[])
+               reversal_y_over_s=float("nan"), reversal_quarters=float("nan"),
+               startup_damping_end_t_over_T=startup_damping_end(text), span=[])
+    if row["startup_damping_end_t_over_T"] > last["end_t_over_T"] - 1.0 + 1e-9:
+        print(f"fsi_sweep.py: {folder}: the start-up damping lasts until t/T = "
+              f"{row['startup_damping_end_t_over_T']:g}, into the last window (from t/T = "
+              f"{last['end_t_over_T'] - 1.0:g}): its row is not the undamped response", file=sys.stderr)
     span_file = os.path.join(folder, name + "_span_loads.csv")
     if os.path.isfile(span_file):
         row["span"] = span_loads.read_csv(span_file)

@@ -46,6 +46,9 @@ SPAN = {
 }
 REVERSAL = {("flexible", 1.82): (float("nan"), 0), ("flexible", 3.8): (0.5, 2), ("highly_flexible", 1.82): (0.5, 2),
             ("highly_flexible", 4.8): (0.7, 4)}
+# The one run with a start-up damping (its ramp at the schema's default, 6 periods: end t/T 6.25, into the
+# last window, which must be warned about).
+DAMPED = ("highly_flexible", 3.8)
 CASE = """[case]
 type = "fsi_plunge"
 [flow]
@@ -66,6 +69,8 @@ def write_run(folder, wing, kg, spec):
     name = os.path.join(folder, f"{wing}_fsi")
     with open(name + ".toml", "w") as fh:
         fh.write(CASE.format(mach=min(0.05, 0.091 / kg)))
+        if (wing, kg) == DAMPED:
+            fh.write("[shell]\nalpha = -0.05\nstartup_damping_ratio = 1.0\nstartup_damping_periods = 0.25\n")
     with open(name + "_summary.csv", "w") as fh:
         fh.write(f"kG,frequency_hz\n{kg!r},{f!r}\n")
     with open(name + "_history.csv", "w", newline="") as fh:
@@ -104,6 +109,8 @@ def main():
                             "--span-png", os.path.join(root, "span.png"), "--trends"], capture_output=True, text=True)
         if r.returncode != 0:
             sys.exit(f"fsi_sweep.py failed:\n{r.stdout}\n{r.stderr}")
+        if "highly_flexible/kG3.8: the start-up damping lasts until t/T = 6.25" not in r.stderr:
+            errors.append(f"no warning for the start-up damping in the last window: {r.stderr!r}")
         with open(table, newline="") as fh:
             rows = list(csv.DictReader(fh))
         got = [(row["wing"], float(row["kG"])) for row in rows]
@@ -125,6 +132,8 @@ def main():
             expect(f"{tag} dtip_pct", float(row["dtip_pct"]), 0.0)
             expect(f"{tag} dlag_deg", float(row["dlag_deg"]), 0.0)
             expect(f"{tag} sub-iterations", float(row["mean_subiterations"]), 4.5)
+            damped = (row["wing"], float(row["kG"])) == DAMPED
+            expect(f"{tag} start-up damping end", float(row["startup_damping_end_t_over_T"]), 6.25 if damped else 0.0)
             # the 1 % decay of the wet mode: e^(-2 pi zeta f1 N / f) = 0.01 with the row's own estimate
             f, f1, zeta = float(row["kG"]) / (math.pi * 0.1), float(row["wet_frequency_hz"]), float(row["wet_damping_ratio"])
             if f1 > 0 and zeta > 0:
