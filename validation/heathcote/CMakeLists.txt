@@ -26,6 +26,9 @@ set_tests_properties(fsi_periods_script PROPERTIES LABELS "unit" TIMEOUT 120)
 # The coupled sweep post-processor (fsi_sweep.py) on synthetic runs with known statistics and trend verdicts.
 add_test(NAME fsi_sweep_script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_fsi_sweep.py)
 set_tests_properties(fsi_sweep_script PROPERTIES LABELS "unit" TIMEOUT 120)
+# The single-mode model of a start-up damping schedule against the exact free decay from rest.
+add_test(NAME startup_damping_model_script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_startup_damping_model.py)
+set_tests_properties(startup_damping_model_script PROPERTIES LABELS "unit" TIMEOUT 60)
 # Section loads along the span and their reversal (span_loads.py) on synthetic C_p files with exact answers.
 add_test(NAME span_loads_script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_span_loads.py)
 set_tests_properties(span_loads_script PROPERTIES LABELS "unit" TIMEOUT 120)
