@@ -11,10 +11,11 @@ namespace fsi::structure {
 
 void StartupDamping::validate() const {
   const auto bad = [](double x) { return !(x >= 0.0) || !std::isfinite(x); };
-  if (bad(ratio)) throw InputError(fmt::format("start-up damping: the ratio must be finite and >= 0 (got {})", ratio));
+  if (bad(ratio))
+    throw InputError(fmt::format("start-up damping: the ratio must be finite and >= 0 (got {})", ratio));
   if (bad(hold) || bad(ramp))
-    throw InputError(
-        fmt::format("start-up damping: hold and ramp times must be finite and >= 0 (got {} s, {} s)", hold, ramp));
+    throw InputError(fmt::format(
+        "start-up damping: hold and ramp times must be finite and >= 0 (got {} s, {} s)", hold, ramp));
   if (bad(frequency_hz) || (ratio > 0.0 && !(frequency_hz > 0.0)))
     throw InputError(fmt::format(
         "start-up damping: the reference frequency must be finite and > 0 when the ratio is > 0 (got {} Hz)",

@@ -10,7 +10,8 @@
 // forced-response computations; what it leaves behind is measured, not assumed: the
 // periods after the schedule must be judged periodic like any other (fsi_periods.py).
 //
-//   a0(t) = 4π ζ_a f_ref · s(t),   s = 1 (t ≤ t_h),  ½(1 + cos(π (t − t_h)/t_r)) (t_h < t < t_h + t_r),  0 after
+//   a0(t) = 4π ζ_a f_ref · s(t),
+//   s = 1 (t ≤ t_h),  ½(1 + cos(π (t − t_h)/t_r)) (t_h < t < t_h + t_r),  0 after
 //
 // Mass-proportional damping gives mode i the ratio a0/(2ω_i) (Clough & Penzien, Dynamics
 // of Structures, 2nd ed. 1993, §12-5), so the mode at f_ref gets ζ_a and a mode at f gets

@@ -154,7 +154,8 @@ TEST(StartupDamping, ModeAtTheReferenceFrequencyGetsTheRatio) {
   const double w = 2.0 * kPi * d.frequency_hz, z = d.ratio, wd = w * std::sqrt(1.0 - z * z), t1 = 2.0;
   Oscillator p;
   p.k = w * w;
-  const auto [x, v] = hht_run(p, [&](double t) { return d.mass_coefficient(t); }, 0.0, 1.0, t1, 4000);
+  const auto [x, v] = hht_run(
+      p, [&](double t) { return d.mass_coefficient(t); }, 0.0, 1.0, t1, 4000);
   const double exact = std::exp(-z * w * t1) * (std::cos(wd * t1) + z * w / wd * std::sin(wd * t1));
   // Trapezoidal rule, h = 5e-4 s: phase error ~ (ωh)²/12 ω t ≈ 1e-5 of the amplitude,
   // well below the 1e-3 that a wrong ratio (e.g. ζ_a/2: e^{ζωt/2} ≈ 3x off) would miss by.
@@ -188,9 +189,9 @@ TEST(StartupDamping, TimeVaryingRayleighCoefficientKeepsSecondOrder) {
     double worst = 1e300;
     for (std::size_t i = 1; i < err.size(); ++i) worst = std::min(worst, std::log2(err[i - 1] / err[i]));
     // Design order 2; margin 0.1 as in MFEM's convergence tests.
-    EXPECT_TRUE(fsi::testing::report_at_least(
-        fmt::format("startup damping: time-varying a0, alpha = {:.2f}", alpha), "min observed order", worst,
-        1.9));
+    EXPECT_TRUE(
+        fsi::testing::report_at_least(fmt::format("startup damping: time-varying a0, alpha = {:.2f}", alpha),
+                                      "min observed order", worst, 1.9));
   }
 }
 
