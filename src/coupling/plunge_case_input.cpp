@@ -90,10 +90,8 @@ PlungeInput read_plunge_input(const CaseFile& c, const structure::ShellModel& mo
   // A warning, not an error: a run may stop inside the schedule and continue with --restart.
   if (in.startup_ratio > 0.0 && in.startup_hold_periods + in.startup_ramp_periods > periods - in.fit_periods)
     log::warn(
-        "{}: the start-up damping (shell.startup_damping_periods + startup_damping_ramp_periods = {} + {} "
-        "periods) "
-        "lasts into the fitted window (the last response.periods = {} of time.periods = {}): this run's "
-        "summary "
+        "{}: the start-up damping (shell.startup_damping_periods + _ramp_periods = {} + {} periods) lasts "
+        "into the fitted window (the last response.periods = {} of time.periods = {}): this run's summary "
         "is not the undamped response",
         in.where, in.startup_hold_periods, in.startup_ramp_periods, in.fit_periods, periods);
   in.hht = structure::read_hht_options(c, "shell", model);
