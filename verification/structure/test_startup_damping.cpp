@@ -221,7 +221,7 @@ TEST(StartupDamping, ShortensTheStartUpTransientOfALightlyDampedForcedOscillator
   p.force = f;
   const auto c_rest = [&](double) { return 2.0 * zeta * w1; };
   const auto c_damped = [&](double t) { return 2.0 * zeta * w1 + d.mass_coefficient(t); };
-  const int steps = 7 * 200;  // 200 steps per forcing period, as fine as the coupled runs' 40 need not be
+  const int steps = 7 * 200;  // 200 steps per forcing period: the HHT error well below the free part measured
   const auto rest = hht_run(p, c_rest, -0.05, 0.0, periods, steps);
   const auto damped = hht_run(p, c_damped, -0.05, 0.0, periods, steps);
   const auto ref = rk4(c_damped, f, p.k, periods, 70000);
